@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.20)
+project(drft VERSION 0.1.0 LANGUAGES C CXX)
+
+# ---------------------------------------------------------------------------
+# Build settings
+# ---------------------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DRFT_WITH_MPI "Build drft map with MPI rank distribution (OpenMPI)" OFF)
+option(DRFT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DRFT_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
+option(DRFT_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+set(DRFT_SANITIZE "" CACHE STRING "Comma-separated sanitizers, e.g. address,undefined")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(DRFT_SANITIZE)
+  add_compile_options(-fsanitize=${DRFT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${DRFT_SANITIZE})
+endif()
+
+# ---------------------------------------------------------------------------
+# Dependencies (all from Debian packages; see tools/install-deps.sh)
+# ---------------------------------------------------------------------------
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+if(DRFT_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
+# Version metadata recorded in every output file.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE DRFT_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT DRFT_GIT_HASH)
+  set(DRFT_GIT_HASH "unknown")
+endif()
+configure_file(${CMAKE_SOURCE_DIR}/include/drft/common/build_info.hpp.in
+               ${CMAKE_BINARY_DIR}/generated/drft/common/build_info.hpp @ONLY)
+
+# ---------------------------------------------------------------------------
+# Targets
+# ---------------------------------------------------------------------------
+add_subdirectory(solver)   # drft_common (solver/common) and drft_solver
+add_subdirectory(dem)      # drft_dem
+add_subdirectory(tools)    # drft executable
+
+if(DRFT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,73 @@
+#include "drft/common/progress.hpp"
+
+#include <cstdio>
+
+#include <unistd.h>
+
+namespace drft {
+namespace {
+std::string clock_text(double seconds) {
+  if (!(seconds >= 0) || seconds > 359999) return "--:--";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  if (s >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  }
+  return buf;
+}
+}  // namespace
+
+bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+Progress::Progress(std::string label, std::size_t total, bool enabled)
+    : label_(std::move(label)), total_(total), enabled_(enabled),
+      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+
+Progress::~Progress() { finish(); }
+
+void Progress::update(std::size_t done) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  done_ = done;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_draw_ < std::chrono::milliseconds(200) && done_ < total_) return;
+  last_draw_ = now;
+  draw(false);
+}
+
+void Progress::advance(std::size_t n) {
+  if (!enabled_) return;
+  std::size_t d;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    d = done_ + n;
+  }
+  update(d);
+}
+
+void Progress::finish() {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_) return;
+  finished_ = true;
+  draw(true);
+}
+
+void Progress::draw(bool final_line) {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
+  const double pct = total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0;
+  const double eta = rate > 0 ? static_cast<double>(total_ - std::min(done_, total_)) / rate : -1.0;
+  if (final_line) {
+    std::fprintf(stderr, "\r%s  %zu/%zu (%.1f%%)  %.1f/s  elapsed %s\033[K\n", label_.c_str(), done_, total_,
+                 pct, rate, clock_text(elapsed).c_str());
+  } else {
+    std::fprintf(stderr, "\r%s  %zu/%zu (%.1f%%)  %.1f/s  ETA %s\033[K", label_.c_str(), done_, total_, pct,
+                 rate, clock_text(eta).c_str());
+  }
+  std::fflush(stderr);
+}
+
+}  // namespace drft

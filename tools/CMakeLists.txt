@@ -1,0 +1,16 @@
+# The single user-facing executable: build/drft with subcommands.
+file(GLOB DRFT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM DRFT_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/drft.cpp)
+add_library(drft_tools STATIC ${DRFT_TOOL_SOURCES})
+target_include_directories(drft_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(drft_tools PUBLIC drft_solver drft_dem CLI11::CLI11 PkgConfig::CAIRO)
+if(DRFT_WITH_MPI)
+  target_link_libraries(drft_tools PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(drft_tools PUBLIC DRFT_WITH_MPI=1)
+endif()
+
+add_executable(drft ${CMAKE_CURRENT_SOURCE_DIR}/drft.cpp)
+target_link_libraries(drft PRIVATE drft_tools)
+set_target_properties(drft PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS drft RUNTIME DESTINATION bin)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/ DESTINATION share/drft)

@@ -1,0 +1,14 @@
+// Subcommand registration. Each add_*_command() adds one subcommand to `app`
+// and stores its exit status in `exit_code` when it runs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace drft::cli {
+
+void add_run_command(CLI::App& app, int& exit_code);        // tools/cmd_run.cpp
+void add_map_command(CLI::App& app, int& exit_code);        // tools/cmd_map.cpp
+void add_dem_command(CLI::App& app, int& exit_code);        // tools/cmd_dem.cpp
+void add_calibrate_command(CLI::App& app, int& exit_code);  // tools/cmd_calibrate.cpp
+
+}  // namespace drft::cli

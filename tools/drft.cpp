@@ -1,0 +1,28 @@
+// drft: granular impact outcomes across gravities (DRFT solver, 2D DEM, maps).
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+#include <gsl/gsl_errno.h>
+
+#include "commands.hpp"
+#include "drft/common/error.hpp"
+#include "drft/common/metadata.hpp"
+
+int main(int argc, char** argv) {
+  gsl_set_error_handler_off();  // GSL's default handler aborts; we check return codes
+  CLI::App app{
+      "drft: predict ricochet, roll-out or full-stop of a disc hitting a granular bed\n"
+      "(Dynamic Resistive Force Theory with exact Froude scaling, plus a 2D DEM for calibration)."};
+  app.set_version_flag("--version", drft::version_string());
+  app.require_subcommand(1);
+  app.fallthrough();
+  int exit_code = 0;
+  // subcommands are registered here (see commands.hpp)
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : drft::kExitUsage;
+  }
+  return exit_code;
+}
