@@ -7,6 +7,7 @@ target_link_libraries(drft_common PUBLIC nlohmann_json::nlohmann_json Eigen3::Ei
 
 # drft_solver: DRFT force model, CVODE integration, impacts, outcomes, maps.
 file(GLOB DRFT_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(drft_solver STATIC ${DRFT_SOLVER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/common/units.cpp)
+add_library(drft_solver STATIC ${DRFT_SOLVER_SOURCES})
 target_link_libraries(drft_solver PUBLIC drft_common SUNDIALS::cvode SUNDIALS::nvecserial
                                          SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense GSL::gsl)
+target_compile_definitions(drft_solver PRIVATE DRFT_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data")

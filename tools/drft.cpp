@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.fallthrough();
   int exit_code = 0;
   // subcommands are registered here (see commands.hpp)
+  drft::cli::add_run_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,432 @@
+#include "drft/dem/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace drft::dem {
+
+namespace {
+
+// Result of one contact in world components: force on i, torques on i and j.
+struct PairResult {
+  double fx, fz;    // force on i (on j: minus this)
+  double ft;        // tangential component along t = (-nz, nx)
+  double froll;     // rolling force (torque r_eff * froll on i, -r_eff * froll on j)
+};
+
+// n = unit vector from j to i; dvx, dvz = v_i - v_j; wsum = R_i w_i + R_j w_j
+// (contact-point spin velocity, full radii as in LAMMPS); wdiff = w_i - w_j.
+inline PairResult contact(const ContactLaw& law, double nx, double nz, double delta, double r_eff,
+                          double m_eff, double dvx, double dvz, double wsum, double wdiff,
+                          double dt, double& xi_t, double& xi_r) {
+  const double tx = -nz, tz = nx;
+  ContactInput in;
+  in.overlap_m = delta;
+  in.r_eff_m = r_eff;
+  in.m_eff_kg = m_eff;
+  in.vn_mps = dvx * nx + dvz * nz;
+  in.vt_mps = dvx * tx + dvz * tz - wsum;
+  in.vroll_mps = r_eff * wdiff;
+  in.dt_s = dt;
+  const ContactOutput out = evaluate_contact(law, in, xi_t, xi_r);
+  return {out.fn_n * nx + out.ft_n * tx, out.fn_n * nz + out.ft_n * tz, out.ft_n, out.froll_n};
+}
+
+}  // namespace
+
+Simulation::Simulation(Particles grains, const ContactLaw& law, const BoxWalls& walls,
+                       const SimulationOptions& options)
+    : grains_(std::move(grains)), law_(law), walls_(walls), options_(options) {
+  if (options_.skin_m <= 0.0) options_.skin_m = 0.3 * std::max(grains_.mean_radius(), 1e-9);
+  nlist_ = NeighborList(options_.skin_m);
+  wall_xi_t_.assign(kWallCount * grains_.size(), 0.0);
+  wall_xi_roll_.assign(kWallCount * grains_.size(), 0.0);
+  refresh();
+}
+
+void Simulation::refresh() {
+  if (wall_xi_t_.size() != kWallCount * grains_.size()) {
+    wall_xi_t_.assign(kWallCount * grains_.size(), 0.0);
+    wall_xi_roll_.assign(kWallCount * grains_.size(), 0.0);
+  }
+  nlist_.build(grains_);
+  for (auto& d : discs_) rebuild_body(d.nb, d.body.x_m, d.body.z_m, d.body.radius_m, false, nullptr);
+  for (auto& p : plates_) {
+    rebuild_body(p.nb, p.body.x_m, p.body.z_m, 0.5 * p.body.length_m + p.body.half_thickness_m, true,
+                 &p.body);
+  }
+  compute_forces(false);
+}
+
+int Simulation::add_disc(const DiscBody& disc) {
+  discs_.push_back({disc, {}});
+  refresh();
+  return static_cast<int>(discs_.size()) - 1;
+}
+
+int Simulation::add_plate(const PlateBody& plate) {
+  plates_.push_back({plate, {}});
+  refresh();
+  return static_cast<int>(plates_.size()) - 1;
+}
+
+void Simulation::step() {
+  kick_drift();
+  time_s_ += options_.dt_s;
+  ++steps_;
+  update_lists();
+  compute_forces(true);
+  kick();
+}
+
+void Simulation::kick_drift() {
+  const double dt = options_.dt_s, h = 0.5 * dt, g = options_.gravity_mps2;
+  Particles& p = grains_;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    p.vx_mps[i] += h * p.fx_n[i] * p.inv_mass[i];
+    p.vz_mps[i] += h * (p.fz_n[i] * p.inv_mass[i] + g);
+    p.omega_radps[i] += h * p.torque_nm[i] * p.inv_inertia[i];
+    p.x_m[i] += dt * p.vx_mps[i];
+    p.z_m[i] += dt * p.vz_mps[i];
+    p.phi_rad[i] += dt * p.omega_radps[i];
+  }
+  for (auto& d : discs_) {
+    DiscBody& b = d.body;
+    if (b.motion == BodyMotion::Free) {
+      b.vx_mps += h * b.fx_n / b.mass_kg;
+      b.vz_mps += h * (b.fz_n / b.mass_kg + g);
+      b.omega_radps += h * b.torque_nm / b.inertia_kgm2;
+    }
+    b.x_m += dt * b.vx_mps;
+    b.z_m += dt * b.vz_mps;
+    b.phi_rad += dt * b.omega_radps;
+  }
+  for (auto& pl : plates_) {
+    pl.body.x_m += dt * pl.body.vx_mps;
+    pl.body.z_m += dt * pl.body.vz_mps;
+  }
+}
+
+void Simulation::kick() {
+  const double h = 0.5 * options_.dt_s, g = options_.gravity_mps2;
+  Particles& p = grains_;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    p.vx_mps[i] += h * p.fx_n[i] * p.inv_mass[i];
+    p.vz_mps[i] += h * (p.fz_n[i] * p.inv_mass[i] + g);
+    p.omega_radps[i] += h * p.torque_nm[i] * p.inv_inertia[i];
+  }
+  for (auto& d : discs_) {
+    DiscBody& b = d.body;
+    if (b.motion != BodyMotion::Free) continue;
+    b.vx_mps += h * b.fx_n / b.mass_kg;
+    b.vz_mps += h * (b.fz_n / b.mass_kg + g);
+    b.omega_radps += h * b.torque_nm / b.inertia_kgm2;
+  }
+}
+
+void Simulation::update_lists() {
+  const double half = 0.5 * nlist_.skin_m();
+  if (nlist_.needs_rebuild(grains_)) nlist_.build(grains_);
+  auto stale = [&](const BodyNeighbors& nb, double x, double z) {
+    const double dx = x - nb.x_ref, dz = z - nb.z_ref;
+    return nb.list_build != nlist_.builds() || dx * dx + dz * dz > half * half;
+  };
+  for (auto& d : discs_) {
+    if (stale(d.nb, d.body.x_m, d.body.z_m)) {
+      rebuild_body(d.nb, d.body.x_m, d.body.z_m, d.body.radius_m, false, nullptr);
+    }
+  }
+  for (auto& p : plates_) {
+    if (stale(p.nb, p.body.x_m, p.body.z_m)) {
+      rebuild_body(p.nb, p.body.x_m, p.body.z_m, 0.5 * p.body.length_m + p.body.half_thickness_m,
+                   true, &p.body);
+    }
+  }
+}
+
+// Candidates: grains whose surface is within 1.5 skins of the body. Grains
+// move <= skin/2 from their list positions and the body <= skin/2 from its
+// reference, so no contact can be missed until the next rebuild.
+void Simulation::rebuild_body(BodyNeighbors& nb, double x, double z, double reach, bool is_plate,
+                              const PlateBody* pl) {
+  const auto& g = nlist_.grid();
+  const double skin = nlist_.skin_m();
+  const double ext = reach + grains_.max_radius() + 2.0 * skin;
+  const int cx0 = std::max(0, static_cast<int>(std::floor((x - ext - g.x0) / g.cell)));
+  const int cx1 = std::min(g.nx - 1, static_cast<int>(std::floor((x + ext - g.x0) / g.cell)));
+  const int cz0 = std::max(0, static_cast<int>(std::floor((z - ext - g.z0) / g.cell)));
+  const int cz1 = std::min(g.nz - 1, static_cast<int>(std::floor((z + ext - g.z0) / g.cell)));
+  std::vector<int> ids;
+  for (int cz = cz0; cz <= cz1; ++cz) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      const std::size_t c = static_cast<std::size_t>(cz * g.nx + cx);
+      for (int k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) {
+        const int j = g.cell_items[static_cast<std::size_t>(k)];
+        const auto jj = static_cast<std::size_t>(j);
+        double dist = 0.0;
+        if (is_plate) {
+          const double ux = std::cos(pl->beta_rad), uz = -std::sin(pl->beta_rad);
+          const double px = grains_.x_m[jj] - x, pz = grains_.z_m[jj] - z;
+          const double s = std::clamp(px * ux + pz * uz, -0.5 * pl->length_m, 0.5 * pl->length_m);
+          dist = std::hypot(px - s * ux, pz - s * uz) - pl->half_thickness_m;
+        } else {
+          dist = std::hypot(grains_.x_m[jj] - x, grains_.z_m[jj] - z) - reach;
+        }
+        if (dist < grains_.radius_m[jj] + 1.5 * skin) ids.push_back(j);
+      }
+    }
+  }
+  std::sort(ids.begin(), ids.end());
+  std::vector<double> xt(ids.size(), 0.0), xr(ids.size(), 0.0);
+  std::size_t a = 0;
+  for (std::size_t b = 0; b < ids.size() && a < nb.ids.size(); ++b) {
+    while (a < nb.ids.size() && nb.ids[a] < ids[b]) ++a;
+    if (a < nb.ids.size() && nb.ids[a] == ids[b]) {
+      xt[b] = nb.xi_t[a];
+      xr[b] = nb.xi_roll[a];
+    }
+  }
+  nb.ids.swap(ids);
+  nb.xi_t.swap(xt);
+  nb.xi_roll.swap(xr);
+  nb.x_ref = x;
+  nb.z_ref = z;
+  nb.list_build = nlist_.builds();
+}
+
+void Simulation::compute_forces(bool update_history) {
+  hist_dt_ = update_history ? options_.dt_s : 0.0;
+  std::fill(grains_.fx_n.begin(), grains_.fx_n.end(), 0.0);
+  std::fill(grains_.fz_n.begin(), grains_.fz_n.end(), 0.0);
+  std::fill(grains_.torque_nm.begin(), grains_.torque_nm.end(), 0.0);
+  contact_count_ = 0;
+  max_overlap_m_ = 0.0;
+  pair_forces();
+  wall_forces();
+  for (auto& d : discs_) disc_forces(d);
+  for (auto& p : plates_) plate_forces(p);
+}
+
+void Simulation::pair_forces() {
+  Particles& p = grains_;
+  const double dt = hist_dt_;
+  const std::vector<int>& start = nlist_.row_start();
+  const std::vector<int>& nb = nlist_.neighbors();
+  std::vector<double>& xt = nlist_.xi_t();
+  std::vector<double>& xr = nlist_.xi_roll();
+  const double* x = p.x_m.data();
+  const double* z = p.z_m.data();
+  const double* rad = p.radius_m.data();
+  const double* vx = p.vx_mps.data();
+  const double* vz = p.vz_mps.data();
+  const double* w = p.omega_radps.data();
+  const double* mass = p.mass_kg.data();
+  double* fx = p.fx_n.data();
+  double* fz = p.fz_n.data();
+  double* tq = p.torque_nm.data();
+  std::size_t contacts = 0;
+  double max_overlap = 0.0;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = x[i], zi = z[i], ri = rad[i];
+    double fxi = 0.0, fzi = 0.0, tqi = 0.0;
+    for (int k = start[i]; k < start[i + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const auto j = static_cast<std::size_t>(nb[kk]);
+      const double dx = xi - x[j], dz = zi - z[j];
+      const double rsum = ri + rad[j];
+      const double r2 = dx * dx + dz * dz;
+      if (r2 >= rsum * rsum) {
+        xt[kk] = 0.0;
+        xr[kk] = 0.0;
+        continue;
+      }
+      const double r = std::sqrt(r2);
+      const double inv_r = 1.0 / r;
+      const double nx = dx * inv_r, nz = dz * inv_r;
+      const double delta = rsum - r;
+      const double r_eff = ri * rad[j] / rsum;
+      const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+      const PairResult c = contact(law_, nx, nz, delta, r_eff, m_eff, vx[i] - vx[j], vz[i] - vz[j],
+                                   ri * w[i] + rad[j] * w[j], w[i] - w[j], dt, xt[kk], xr[kk]);
+      fxi += c.fx;
+      fzi += c.fz;
+      fx[j] -= c.fx;
+      fz[j] -= c.fz;
+      tqi += -(ri - 0.5 * delta) * c.ft + r_eff * c.froll;
+      tq[j] += -(rad[j] - 0.5 * delta) * c.ft - r_eff * c.froll;
+      ++contacts;
+      max_overlap = std::max(max_overlap, delta);
+    }
+    fx[i] += fxi;
+    fz[i] += fzi;
+    tq[i] += tqi;
+  }
+  contact_count_ += contacts;
+  max_overlap_m_ = std::max(max_overlap_m_, max_overlap);
+}
+
+void Simulation::wall_forces() {
+  Particles& p = grains_;
+  const std::size_t n = p.size();
+  const double dt = hist_dt_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = p.radius_m[i];
+    struct Plane { bool on; double delta; double nx, nz; int id; };
+    const Plane planes[kWallCount] = {
+        {walls_.has_floor, p.z_m[i] + r - walls_.floor_z_m, 0.0, -1.0, 0},
+        {walls_.has_sides, walls_.left_x_m - (p.x_m[i] - r), 1.0, 0.0, 1},
+        {walls_.has_sides, p.x_m[i] + r - walls_.right_x_m, -1.0, 0.0, 2}};
+    for (const Plane& pl : planes) {
+      const std::size_t h = static_cast<std::size_t>(pl.id) * n + i;
+      if (!pl.on || pl.delta <= 0.0) {
+        wall_xi_t_[h] = 0.0;
+        wall_xi_roll_[h] = 0.0;
+        continue;
+      }
+      const PairResult c = contact(law_, pl.nx, pl.nz, pl.delta, r, p.mass_kg[i], p.vx_mps[i],
+                                   p.vz_mps[i], r * p.omega_radps[i], p.omega_radps[i], dt,
+                                   wall_xi_t_[h], wall_xi_roll_[h]);
+      p.fx_n[i] += c.fx;
+      p.fz_n[i] += c.fz;
+      p.torque_nm[i] += -(r - 0.5 * pl.delta) * c.ft + r * c.froll;
+      max_overlap_m_ = std::max(max_overlap_m_, pl.delta);
+    }
+  }
+}
+
+void Simulation::disc_forces(DiscEntry& d) {
+  DiscBody& b = d.body;
+  BodyNeighbors& nb = d.nb;
+  Particles& p = grains_;
+  const double dt = hist_dt_;
+  const bool free = b.motion == BodyMotion::Free;
+  double fxb = 0.0, fzb = 0.0, tqb = 0.0;
+  int touching = 0;
+  for (std::size_t k = 0; k < nb.ids.size(); ++k) {
+    const auto i = static_cast<std::size_t>(nb.ids[k]);
+    const double dx = p.x_m[i] - b.x_m, dz = p.z_m[i] - b.z_m;
+    const double rsum = p.radius_m[i] + b.radius_m;
+    const double r2 = dx * dx + dz * dz;
+    if (r2 >= rsum * rsum) {
+      nb.xi_t[k] = 0.0;
+      nb.xi_roll[k] = 0.0;
+      continue;
+    }
+    const double r = std::sqrt(r2);
+    const double nx = dx / r, nz = dz / r, delta = rsum - r;
+    const double ri = p.radius_m[i];
+    const double r_eff = ri * b.radius_m / rsum;
+    const double mi = p.mass_kg[i];
+    const double m_eff = free ? mi * b.mass_kg / (mi + b.mass_kg) : mi;
+    const PairResult c = contact(law_, nx, nz, delta, r_eff, m_eff, p.vx_mps[i] - b.vx_mps,
+                                 p.vz_mps[i] - b.vz_mps, ri * p.omega_radps[i] + b.radius_m * b.omega_radps,
+                                 p.omega_radps[i] - b.omega_radps, dt, nb.xi_t[k], nb.xi_roll[k]);
+    p.fx_n[i] += c.fx;
+    p.fz_n[i] += c.fz;
+    p.torque_nm[i] += -(ri - 0.5 * delta) * c.ft + r_eff * c.froll;
+    fxb -= c.fx;
+    fzb -= c.fz;
+    tqb += -(b.radius_m - 0.5 * delta) * c.ft - r_eff * c.froll;
+    ++touching;
+  }
+  // The disc against the box walls (same law, wall = infinite radius and mass).
+  b.wall_contact = false;
+  const double R = b.radius_m;
+  struct Plane { bool on; double delta; double nx, nz; int id; };
+  const Plane planes[kWallCount] = {{walls_.has_floor, b.z_m + R - walls_.floor_z_m, 0.0, -1.0, 0},
+                                    {walls_.has_sides, walls_.left_x_m - (b.x_m - R), 1.0, 0.0, 1},
+                                    {walls_.has_sides, b.x_m + R - walls_.right_x_m, -1.0, 0.0, 2}};
+  for (const Plane& pl : planes) {
+    double& xi = nb.wall_xi_t[pl.id];
+    if (!pl.on || pl.delta <= 0.0) {
+      xi = 0.0;
+      continue;
+    }
+    double xr = 0.0;
+    const PairResult c = contact(law_, pl.nx, pl.nz, pl.delta, R, b.mass_kg, b.vx_mps, b.vz_mps,
+                                 R * b.omega_radps, b.omega_radps, dt, xi, xr);
+    fxb += c.fx;
+    fzb += c.fz;
+    tqb += -(R - 0.5 * pl.delta) * c.ft;
+    b.wall_contact = true;
+  }
+  b.fx_n = fxb;
+  b.fz_n = fzb;
+  b.torque_nm = tqb;
+  b.grain_contacts = touching;
+}
+
+void Simulation::plate_forces(PlateEntry& e) {
+  PlateBody& b = e.body;
+  BodyNeighbors& nb = e.nb;
+  Particles& p = grains_;
+  const double dt = hist_dt_;
+  const double ux = std::cos(b.beta_rad), uz = -std::sin(b.beta_rad);
+  const double half = 0.5 * b.length_m;
+  double fxb = 0.0, fzb = 0.0, tqb = 0.0;
+  int touching = 0;
+  for (std::size_t k = 0; k < nb.ids.size(); ++k) {
+    const auto i = static_cast<std::size_t>(nb.ids[k]);
+    const double px = p.x_m[i] - b.x_m, pz = p.z_m[i] - b.z_m;
+    const double s = std::clamp(px * ux + pz * uz, -half, half);
+    const double qx = s * ux, qz = s * uz;  // closest point on the mid-line, relative to centre
+    const double dx = px - qx, dz = pz - qz;
+    const double r = std::sqrt(dx * dx + dz * dz);
+    const double ri = p.radius_m[i];
+    const double delta = ri + b.half_thickness_m - r;
+    if (delta <= 0.0 || r <= 0.0) {
+      nb.xi_t[k] = 0.0;
+      nb.xi_roll[k] = 0.0;
+      continue;
+    }
+    const double nx = dx / r, nz = dz / r;
+    const PairResult c = contact(law_, nx, nz, delta, ri, p.mass_kg[i], p.vx_mps[i] - b.vx_mps,
+                                 p.vz_mps[i] - b.vz_mps, ri * p.omega_radps[i], p.omega_radps[i], dt,
+                                 nb.xi_t[k], nb.xi_roll[k]);
+    p.fx_n[i] += c.fx;
+    p.fz_n[i] += c.fz;
+    p.torque_nm[i] += -(ri - 0.5 * delta) * c.ft + ri * c.froll;
+    // Force on the plate acts at the contact point on its surface.
+    const double cx = qx + nx * b.half_thickness_m, cz = qz + nz * b.half_thickness_m;
+    fxb -= c.fx;
+    fzb -= c.fz;
+    tqb += cx * (-c.fz) - cz * (-c.fx);
+    ++touching;
+  }
+  b.fx_n = fxb;
+  b.fz_n = fzb;
+  b.torque_nm = tqb;
+  b.grain_contacts = touching;
+}
+
+ContactState Simulation::export_contacts() const {
+  ContactState s;
+  s.pairs = nlist_.export_history();
+  const std::size_t n = grains_.size();
+  for (int w = 0; w < kWallCount; ++w) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t h = static_cast<std::size_t>(w) * n + i;
+      if (wall_xi_t_[h] != 0.0 || wall_xi_roll_[h] != 0.0) {
+        s.walls.push_back({static_cast<int>(i), w, wall_xi_t_[h], wall_xi_roll_[h]});
+      }
+    }
+  }
+  return s;
+}
+
+void Simulation::import_contacts(const ContactState& s) {
+  nlist_.import_history(s.pairs);
+  const std::size_t n = grains_.size();
+  for (const auto& w : s.walls) {
+    if (w.i < 0 || static_cast<std::size_t>(w.i) >= n || w.wall < 0 || w.wall >= kWallCount) continue;
+    const std::size_t h = static_cast<std::size_t>(w.wall) * n + static_cast<std::size_t>(w.i);
+    wall_xi_t_[h] = w.xi_t_m;
+    wall_xi_roll_[h] = w.xi_roll_m;
+  }
+  compute_forces(false);
+}
+
+}  // namespace drft::dem

@@ -1,0 +1,126 @@
+// The DEM system and its velocity-Verlet integrator (with rotation).
+//
+//   v(t+dt/2) = v(t) + dt/2 a(t);  x(t+dt) = x(t) + dt v(t+dt/2)
+//   a(t+dt)   = F(x(t+dt), v(t+dt/2)) / m + g;  v(t+dt) = v(t+dt/2) + dt/2 a(t+dt)
+//
+// the same for (phi, omega) with the torque; velocity-dependent contact terms
+// (damping, spring increments) use the half-step velocities, as in LAMMPS
+// fix nve/sphere. Gravity acts along +z (z is depth, positive down).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "drft/dem/bodies.hpp"
+#include "drft/dem/contact_law.hpp"
+#include "drft/dem/neighbor_list.hpp"
+#include "drft/dem/particles.hpp"
+#include "drft/dem/walls.hpp"
+
+namespace drft::dem {
+
+struct SimulationOptions {
+  double gravity_mps2 = 9.81;  // along +z
+  double dt_s = 1e-5;
+  double skin_m = 0.0;         // Verlet skin; <= 0 selects 0.3 * mean grain radius
+};
+
+// Grain-wall spring history (wall = WallId as int).
+struct WallHistory {
+  int i = 0;
+  int wall = 0;
+  double xi_t_m = 0.0;
+  double xi_roll_m = 0.0;
+};
+
+// Everything a restart needs besides positions and velocities.
+struct ContactState {
+  std::vector<PairHistory> pairs;
+  std::vector<WallHistory> walls;
+};
+
+class Simulation {
+ public:
+  Simulation(Particles grains, const ContactLaw& law, const BoxWalls& walls,
+             const SimulationOptions& options);
+
+  // Bodies may be added at any time; returns the body index.
+  int add_disc(const DiscBody& disc);
+  int add_plate(const PlateBody& plate);
+
+  void step();
+  void run_steps(std::int64_t n) { for (std::int64_t k = 0; k < n; ++k) step(); }
+
+  double time_s() const { return time_s_; }
+  std::int64_t steps() const { return steps_; }
+  double dt_s() const { return options_.dt_s; }
+  double gravity_mps2() const { return options_.gravity_mps2; }
+  void set_gravity(double g_mps2) { options_.gravity_mps2 = g_mps2; }
+  double skin_m() const { return nlist_.skin_m(); }
+  const ContactLaw& law() const { return law_; }
+  const BoxWalls& walls() const { return walls_; }
+
+  const Particles& grains() const { return grains_; }
+  // Direct access for set-up code (zeroing velocities, launching). Call
+  // refresh() after moving grains by hand.
+  Particles& mutable_grains() { return grains_; }
+  void refresh();
+
+  DiscBody& disc(int k) { return discs_[static_cast<std::size_t>(k)].body; }
+  const DiscBody& disc(int k) const { return discs_[static_cast<std::size_t>(k)].body; }
+  PlateBody& plate(int k) { return plates_[static_cast<std::size_t>(k)].body; }
+  const PlateBody& plate(int k) const { return plates_[static_cast<std::size_t>(k)].body; }
+
+  ContactState export_contacts() const;
+  void import_contacts(const ContactState& state);
+
+  // Diagnostics.
+  std::size_t neighbor_builds() const { return nlist_.builds(); }
+  const NeighborList& neighbor_list() const { return nlist_; }
+  std::size_t grain_contact_count() const { return contact_count_; }
+  double max_overlap_m() const { return max_overlap_m_; }
+
+ private:
+  struct BodyNeighbors {
+    std::vector<int> ids;
+    std::vector<double> xi_t, xi_roll;
+    double x_ref = 0.0, z_ref = 0.0;
+    std::size_t list_build = 0;
+    double wall_xi_t[kWallCount] = {0.0, 0.0, 0.0};
+  };
+  struct DiscEntry {
+    DiscBody body;
+    BodyNeighbors nb;
+  };
+  struct PlateEntry {
+    PlateBody body;
+    BodyNeighbors nb;
+  };
+
+  void kick_drift();
+  void kick();
+  void update_lists();
+  // Forces at the current state; springs advance by v_t dt only when update_history.
+  void compute_forces(bool update_history);
+  void pair_forces();
+  void wall_forces();
+  void disc_forces(DiscEntry& d);
+  void plate_forces(PlateEntry& p);
+  void rebuild_body(BodyNeighbors& nb, double x, double z, double reach, bool plate, const PlateBody* pl);
+
+  Particles grains_;
+  ContactLaw law_;
+  BoxWalls walls_;
+  SimulationOptions options_;
+  NeighborList nlist_;
+  std::vector<double> wall_xi_t_, wall_xi_roll_;  // [wall * N + i]
+  std::vector<DiscEntry> discs_;
+  std::vector<PlateEntry> plates_;
+  double time_s_ = 0.0;
+  std::int64_t steps_ = 0;
+  std::size_t contact_count_ = 0;
+  double max_overlap_m_ = 0.0;
+  double hist_dt_ = 0.0;  // spring increment time of the current force evaluation
+};
+
+}  // namespace drft::dem

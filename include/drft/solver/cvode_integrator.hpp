@@ -1,0 +1,66 @@
+// RAII wrapper over SUNDIALS CVODE (6.x and 7.x): owns every SUNDIALS object,
+// translates return codes, never lets a C++ exception cross CVODE's C frames.
+#pragma once
+
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace drft {
+
+// The ODE y' = f(t, y) with root functions g(t, y).
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  // Return 0 on success, > 0 for a recoverable failure (CVODE retries with a smaller step).
+  virtual int rhs(double t, const double* y, double* ydot) = 0;
+  virtual void roots(double t, const double* y, double* g) = 0;
+};
+
+struct CvodeOptions {
+  bool bdf = true;          // BDF + dense Newton (default) or Adams + fixed point
+  double rtol = 1e-6;
+  double atol = 1e-8;
+  long max_steps = 50000;   // total internal steps before failure
+  double max_step = 0.0;    // 0 = unlimited
+};
+
+struct CvodeStats {
+  long steps = 0, rhs_evals = 0, lin_rhs_evals = 0, root_evals = 0, jac_evals = 0;
+  long error_test_fails = 0, nonlinear_fails = 0, reinits = 0;
+};
+
+enum class AdvanceStatus { Reached, Root, Failure };
+
+struct AdvanceResult {
+  AdvanceStatus status = AdvanceStatus::Reached;
+  double t = 0;
+  std::vector<int> roots;  // per root function: +1 rose, -1 fell, 0 none (on Root)
+  std::string message;     // CVODE flag name on Failure
+};
+
+class CvodeIntegrator {
+ public:
+  CvodeIntegrator(OdeSystem& system, int n_state, int n_roots, const CvodeOptions& options);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  // Start (or restart after a mode switch) at (t0, y0): CVodeInit once, CVodeReInit after.
+  void reset(double t0, const double* y0);
+  // Per-root directions: +1 rising only, -1 falling only, 0 both.
+  void set_root_directions(const std::vector<int>& directions);
+  // Integrate toward tout (CV_NORMAL); y receives the state at the returned t.
+  AdvanceResult advance(double tout, double* y);
+  // Dense output inside the last step: y(t).
+  void interpolate(double t, double* y) const;
+  // Counters summed over every reset since construction.
+  CvodeStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace drft

@@ -1,0 +1,62 @@
+// DRFT force on the disc as a pure function of the scaled state (physics.md §2, §5).
+//
+// Traction on a submerged element (per unit perimeter length, z-down world frame):
+//   t = w_lead * [ ramp(|v_p|) * t_RFT(beta, gamma, depth)  -  lambda rho v_n^2 n ]
+// scaled by m g: F~ = Pi_q-type term (alpha0 R^2/m) * depth~ ds~  and  Pi_i v~_n^2 ds~.
+// w_lead is the leading-element weight (1 when v.n > 0 in the unregularised model) and
+// ramp the magnitude ramp of the quasi-static term; both are smoothed over the scaled
+// speed v_reg (docs/physics.md, "Near-rest regularisation"); v_reg = 0 is the sharp model.
+#pragma once
+
+#include <vector>
+
+#include "drft/solver/projectile.hpp"
+#include "drft/solver/rft.hpp"
+#include "drft/solver/state.hpp"
+
+namespace drft {
+
+struct Medium;
+
+enum class IntegrationMode { Arc, Polygon };
+
+struct ForceModelOptions {
+  IntegrationMode mode = IntegrationMode::Arc;
+  int order = 16;        // Gauss-Legendre points per active arc piece (arc mode)
+  int segments = 20;     // polygon sides (polygon mode; 20 reproduces the seed paper)
+  double v_reg = 5e-3;   // smoothing speed / sqrt(gR) for the leading switch and the ramp; 0 = sharp
+};
+
+// Force and torque on the disc, scaled: F / (m g), torque / (m g R).
+struct Resultant {
+  double fx = 0, fz = 0, torque = 0;
+};
+
+// The dimensionless groups that fully define a medium-projectile pair (D7).
+struct ScaledMedium {
+  AlphaModel alpha;          // alpha0 [kg/m^3]
+  double alpha_scale = 0;    // R^2 / m [m^3/kg]: alpha0 * alpha_scale is dimensionless (Pi_q per unit alpha)
+  double pi_i = 0;           // lambda rho R^2 / m
+  double inv_inertia = 2.0;  // m R^2 / I = 1 / k
+};
+ScaledMedium scale_medium(const Medium& medium, const Projectile& p);
+
+class DrftForceModel {
+ public:
+  DrftForceModel(ScaledMedium medium, ForceModelOptions options);
+  Resultant resultant(const ScaledState& s) const;
+  const ForceModelOptions& options() const { return opt_; }
+  const ScaledMedium& medium() const { return med_; }
+
+ private:
+  Resultant arc(const ScaledState& s) const;
+  Resultant polygon(const ScaledState& s) const;
+  ScaledMedium med_;
+  ForceModelOptions opt_;
+  std::vector<double> gl_nodes_, gl_weights_;  // on [-1, 1]
+};
+
+// Gauss-Legendre nodes and weights on [-1, 1] (GSL), order n >= 1.
+void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
+
+}  // namespace drft

@@ -1,0 +1,118 @@
+// One impact: specification, result and the solver that turns one into the other.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drft/solver/force_model.hpp"
+#include "drft/solver/medium.hpp"
+#include "drft/solver/projectile.hpp"
+#include "drft/solver/state.hpp"
+
+namespace drft {
+
+enum class Outcome { Ricochet, RollOut, FullStop, Unresolved };
+std::string to_string(Outcome o);  // "ricochet", "roll_out", "full_stop", "unresolved"
+
+enum class SolverMethod { Bdf, Adams, FixedRk4 };
+std::string to_string(SolverMethod m);  // "bdf", "adams", "fixed_rk4"
+
+struct SolverOptions {
+  SolverMethod method = SolverMethod::Bdf;
+  double rtol = 1e-6;           // relative tolerance (adaptive methods)
+  double atol_scaled = 1e-8;    // absolute tolerance on the scaled state
+  long max_steps = 50000;       // internal steps per impact before giving up (unresolved)
+  double t_max_scaled = 100.0;  // T_max / sqrt(R/g) (D13)
+  double dt_scaled = 3.49e-4;   // fixed_rk4 step / sqrt(R/g) (1e-5 s on Earth at R = 8.08 mm)
+  double max_step_scaled = 0.25;  // largest adaptive step, so no event is stepped over
+  ForceModelOptions integration;
+};
+
+struct OutcomeOptions {
+  double kappa = 0.5;                         // roll-out: final depth <= kappa * d_max
+  double rollout_travel_over_radius = 2.0;    // roll-out: centre travel after d_max >= this * R
+  double rest_speed_scaled = 1e-2;            // rest: |v_c| + |omega| R < this * sqrt(gR) (D12)
+  double ricochet_min_apex_over_radius = 0.0; // ricochet guard: apex height above surface / R
+};
+
+struct LaunchSpec {
+  double froude = 24.87;             // |v0| / sqrt(g R)
+  double angle_rad = 0.7853981633974483;  // below the horizontal, (0, pi/2]
+  double height_over_radius = 0.0;   // lowest point above the surface at t = 0, / R
+  double spin_scaled = 0.0;          // omega0 * sqrt(R/g)
+  int direction = +1;                // +1 launch toward +x, -1 toward -x (mirror tests)
+};
+
+struct OutputOptions {
+  bool trajectory = true;            // record samples
+  double sample_every_scaled = 0.01; // sample spacing / sqrt(R/g), > 0
+};
+
+// Everything one impact needs. The solver works in scaled units; gravity and the
+// projectile radius only convert inputs and outputs.
+struct ImpactSpec {
+  double gravity_mps2 = 9.81;
+  Projectile projectile;
+  Medium medium;
+  LaunchSpec launch;
+  SolverOptions solver;
+  OutcomeOptions outcome;
+  OutputOptions output;
+};
+
+struct EventRecord {
+  std::string name;  // "launch", "surface_entry", "surface_exit", "max_depth", "rest", "t_max"
+  double t_scaled = 0;
+  ScaledState state;
+};
+
+struct SolverStats {
+  long steps = 0;          // integrator steps
+  long rhs_evals = 0;      // right-hand-side evaluations, including those for difference-quotient Jacobians
+  long root_evals = 0;     // root-function evaluations
+  long jac_evals = 0;      // Jacobian evaluations
+  long reinits = 0;        // integrator (re)initialisations at mode switches
+  long error_test_fails = 0;
+  long nonlinear_fails = 0;
+  double wall_seconds = 0;
+};
+
+struct TrajectorySample {
+  double t_scaled = 0;
+  ScaledState state;
+};
+
+struct ImpactResult {
+  Outcome outcome = Outcome::Unresolved;
+  std::string reason;                  // why unresolved (empty otherwise)
+  double max_depth_over_radius = 0;    // largest lowest-point depth / R
+  double t_max_depth_scaled = 0;
+  double x_at_max_depth = 0;           // centre x / R at the largest depth
+  double contact_time_scaled = -1;     // first surface entry (-1: never)
+  double end_time_scaled = 0;
+  ScaledState final_state;
+  std::vector<EventRecord> events;
+  SolverStats stats;
+  std::vector<TrajectorySample> trajectory;
+};
+
+// Solves impacts for one medium-projectile-solver setup; reusable (one per thread).
+class ImpactSolver {
+ public:
+  ImpactSolver(const ImpactSpec& setup);
+  ~ImpactSolver();
+  ImpactSolver(const ImpactSolver&) = delete;
+  ImpactSolver& operator=(const ImpactSolver&) = delete;
+  // Solve for this launch with the setup's medium, solver, outcome and output options.
+  ImpactResult solve(const LaunchSpec& launch);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Convenience: one impact.
+ImpactResult run_impact(const ImpactSpec& spec);
+
+}  // namespace drft

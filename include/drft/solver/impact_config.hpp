@@ -1,0 +1,34 @@
+// Reading the impact sections of a JSON config (architecture.md §5). All
+// validation happens here; errors name the JSON path, the value and the rule.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "drft/solver/impact.hpp"
+
+namespace drft {
+
+class ConfigReader;
+
+// "earth" | "moon" | "mars" | "bennu" | "ceres" | number > 0 [m/s^2].
+double read_gravity(const nlohmann::json& value, const std::string& path);
+
+Projectile read_projectile(ConfigReader& r);        // projectile { radius_m, density_kgpm3 | mass_per_length_kgpm, inertia_factor }
+SolverOptions read_solver_options(ConfigReader& r);  // solver { method, rtol, atol_scaled, ... integration {...} }
+OutcomeOptions read_outcome_options(ConfigReader& r);
+OutputOptions read_output_options(ConfigReader& r);
+// launch { froude | speed_mps, angle_deg, height_over_radius, spin_radps }; speeds need g and R.
+LaunchSpec read_launch(ConfigReader& r, double gravity_mps2, double radius_m);
+
+// The whole `drft run` config. `config_dir` resolves a relative medium path.
+ImpactSpec read_impact_config(const nlohmann::json& root, const std::string& config_dir);
+
+// The resolved configuration (every default filled in), as echoed in outputs.
+nlohmann::json projectile_to_json(const Projectile& p);
+nlohmann::json solver_options_to_json(const SolverOptions& s);
+nlohmann::json outcome_options_to_json(const OutcomeOptions& o);
+nlohmann::json impact_spec_to_json(const ImpactSpec& spec);
+
+}  // namespace drft

@@ -1,0 +1,101 @@
+// Granular RFT stress-per-depth models alpha(beta, gamma) (physics.md §1).
+//
+// Values are GRAVITY-NORMALISED: alpha0 = alpha / g in kg/m^3 (D5, D7); the
+// stress per unit depth at gravity g is alpha0 * g [N/m^3].
+// Sign convention (Li 2013 frame, physics.md §1.2): alpha_z > 0 is an upward
+// force (opposing gravity), alpha_x > 0 opposes the horizontal motion.
+// Angles beta, gamma in radians, both in [-pi/2, pi/2].
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace drft {
+
+struct AlphaPair {
+  double x = 0.0;  // alpha0_x [kg/m^3]
+  double z = 0.0;  // alpha0_z [kg/m^3]
+};
+
+// Li 2013 Fourier form:  alpha_z = zeta0 * sum_{m=-1..1, n=0..1} [A_mn cos(2m beta + n gamma) + B_mn sin(...)]
+//                        alpha_x = zeta0 * sum [C_mn cos(...) + D_mn sin(...)]
+// Index of (m, n) in the arrays: (m + 1) + 3 n.
+struct FourierCoefficients {
+  std::array<double, 6> A{}, B{}, C{}, D{};
+  static constexpr int index(int m, int n) { return (m + 1) + 3 * n; }
+  // The nine "generic" coefficients of Li et al. 2013 (Table S2), normalised so
+  // that alpha_z(0, pi/2) = 1 (physics.md §1.3).
+  static FourierCoefficients li2013_generic();
+  // Coefficient names "A00", "A10", "A-11", ... in index order for one letter.
+  static std::string name(char letter, int m, int n);
+};
+
+// Tabulated alpha0(beta, gamma) on a rectangular grid (from DEM calibration),
+// interpolated with GSL (bilinear or bicubic). Immutable and thread-safe once built.
+class AlphaTable {
+ public:
+  // beta, gamma in radians, strictly increasing, spanning [-pi/2, pi/2];
+  // values row-major [i_beta * n_gamma + i_gamma], in kg/m^3.
+  AlphaTable(std::vector<double> beta, std::vector<double> gamma, std::vector<double> alpha0_x,
+             std::vector<double> alpha0_z, bool bicubic);
+  ~AlphaTable();
+  AlphaTable(const AlphaTable&) = delete;
+  AlphaTable& operator=(const AlphaTable&) = delete;
+
+  AlphaPair eval(double beta, double gamma) const;
+  const std::vector<double>& beta() const { return beta_; }
+  const std::vector<double>& gamma() const { return gamma_; }
+  const std::vector<double>& alpha0_x() const { return ax_; }
+  const std::vector<double>& alpha0_z() const { return az_; }
+  bool bicubic() const { return bicubic_; }
+
+ private:
+  struct Gsl;
+  std::vector<double> beta_, gamma_, ax_, az_;
+  bool bicubic_;
+  std::unique_ptr<Gsl> gsl_;
+};
+
+enum class AlphaKind { Fourier, Table };
+
+// The alpha model of a medium: Fourier form with a scale zeta0, or a table.
+class AlphaModel {
+ public:
+  static AlphaModel fourier(double zeta0_kgpm3, const FourierCoefficients& c);
+  static AlphaModel table(std::shared_ptr<const AlphaTable> t);
+
+  AlphaKind kind() const { return kind_; }
+  double zeta0() const { return zeta0_; }  // [kg/m^3] Fourier prefactor (Table: alpha0_z(0, pi/2))
+  const FourierCoefficients& coefficients() const { return coef_; }
+  const std::shared_ptr<const AlphaTable>& table_data() const { return table_; }
+
+  // alpha0 at (beta, gamma) [rad].
+  AlphaPair eval(double beta, double gamma) const;
+  // Same, from the double angle of beta and the unit direction of gamma:
+  // c2b = cos 2beta, s2b = sin 2beta, cg = cos gamma (>= 0), sg = sin gamma. No trig calls
+  // for the Fourier model (hot path of the force model).
+  AlphaPair eval_unit(double c2b, double s2b, double cg, double sg) const;
+
+ private:
+  AlphaKind kind_ = AlphaKind::Fourier;
+  double zeta0_ = 0.0;
+  FourierCoefficients coef_;
+  std::shared_ptr<const AlphaTable> table_;
+};
+
+// Element angles in the Li frame (physics.md §1.2) for outward normal n and
+// element velocity v, both in the z-down world frame. `s` is the mirror sign
+// (+1 when the motion is toward +x). Returned as double-angle / unit-direction terms.
+struct LiAngles {
+  double s;         // mirror sign: world traction t_x = -s * alpha_x * depth
+  double c2b, s2b;  // cos 2beta, sin 2beta
+  double cg, sg;    // cos gamma, sin gamma
+};
+LiAngles li_angles(double nx, double nz, double vx, double vz);
+// beta and gamma in radians, each in [-pi/2, pi/2] (beta in (-pi/2, pi/2]).
+double li_beta(const LiAngles& a);
+double li_gamma(const LiAngles& a);
+
+}  // namespace drft

@@ -1,0 +1,181 @@
+#include "contact_stepper.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace drft::detail {
+
+int DiscOde::rhs(double /*t*/, const double* y, double* ydot) {
+  ++rhs_count;
+  const ScaledState s = ScaledState::from(y);
+  const Resultant f = model_.resultant(s);
+  ydot[0] = s.vx;
+  ydot[1] = s.vz;
+  ydot[2] = s.omega;
+  ydot[3] = f.fx;
+  ydot[4] = 1.0 + f.fz;  // gravity along +z (down), scaled to 1
+  ydot[5] = model_.medium().inv_inertia * f.torque;
+  return 0;
+}
+
+void DiscOde::roots(double /*t*/, const double* y, double* g) {
+  contact_event_values(ScaledState::from(y), rest_, g);
+}
+
+namespace {
+
+std::vector<int> event_directions() {
+  std::vector<int> d;
+  for (const auto& e : kContactEvents) d.push_back(static_cast<int>(e.direction));
+  return d;
+}
+
+// --- CVODE ------------------------------------------------------------------
+class CvodeStepper : public ContactStepper {
+ public:
+  CvodeStepper(DiscOde& ode, const SolverOptions& opt)
+      : ode_(ode), cvode_(ode, kStateSize, kContactEventCount, options(opt)) {}
+
+  void start(double t0, const ScaledState& s) override {
+    const auto y = s.to_array();
+    cvode_.reset(t0, y.data());
+    cvode_.set_root_directions(event_directions());
+  }
+
+  StepReport advance(double tout) override {
+    StepReport r;
+    double y[kStateSize];
+    const AdvanceResult a = cvode_.advance(tout, y);
+    r.t = a.t;
+    r.state = ScaledState::from(y);
+    if (a.status == AdvanceStatus::Failure) {
+      r.status = StepStatus::Failure;
+      r.message = a.message;
+    } else if (a.status == AdvanceStatus::Root) {
+      r.status = StepStatus::Event;
+      for (int i = 0; i < kContactEventCount; ++i) r.fired[i] = a.roots[i];
+    }
+    return r;
+  }
+
+  StepperCounts counts() const override {
+    const CvodeStats s = cvode_.stats();
+    StepperCounts c;
+    c.steps = s.steps;
+    c.rhs_evals = s.rhs_evals + s.lin_rhs_evals;
+    c.root_evals = s.root_evals;
+    c.jac_evals = s.jac_evals;
+    c.reinits = s.reinits;
+    c.error_test_fails = s.error_test_fails;
+    c.nonlinear_fails = s.nonlinear_fails;
+    return c;
+  }
+
+ private:
+  static CvodeOptions options(const SolverOptions& o) {
+    CvodeOptions c;
+    c.bdf = o.method != SolverMethod::Adams;
+    c.rtol = o.rtol;
+    c.atol = o.atol_scaled;
+    c.max_steps = o.max_steps;
+    c.max_step = o.max_step_scaled;
+    return c;
+  }
+  DiscOde& ode_;
+  CvodeIntegrator cvode_;
+};
+
+// --- Fixed-step classical RK4 (the seed paper's method) ----------------------
+class Rk4Stepper : public ContactStepper {
+ public:
+  Rk4Stepper(DiscOde& ode, const SolverOptions& opt) : ode_(ode), dt_(opt.dt_scaled) {}
+
+  void start(double t0, const ScaledState& s) override {
+    t_ = t0;
+    y_ = s.to_array();
+    just_fired_ = -1;
+    ++counts_.reinits;
+  }
+
+  StepReport advance(double tout) override {
+    StepReport r;
+    double g0[kContactEventCount], g1[kContactEventCount];
+    ode_.roots(t_, y_.data(), g0);
+    // Fixed steps regardless of tout (output never changes the step sequence);
+    // returns at the first step end at or after tout.
+    while (t_ < tout - 1e-12) {
+      const double h = dt_;
+      std::array<double, kStateSize> y1;
+      step(y_.data(), h, y1.data());
+      ode_.roots(t_ + h, y1.data(), g1);
+      // Earliest crossing in this step, located by linear interpolation of g.
+      int first = -1;
+      double frac = 2.0;
+      for (int i = 0; i < kContactEventCount; ++i) {
+        if (!crosses(g0[i], g1[i], kContactEvents[i].direction)) continue;
+        if (i == just_fired_ && std::fabs(g0[i]) < 1e-8) continue;  // the root we stopped on
+        const double f = g0[i] / (g0[i] - g1[i]);
+        if (f < frac) { frac = f; first = i; }
+      }
+      if (first >= 0) {
+        const double hf = h * std::clamp(frac, 0.0, 1.0);
+        step(y_.data(), hf, y1.data());
+        t_ += hf;
+        y_ = y1;
+        r.status = StepStatus::Event;
+        r.fired[first] = g1[first] > g0[first] ? 1 : -1;
+        just_fired_ = first;
+        r.t = t_;
+        r.state = ScaledState::from(y_.data());
+        return r;
+      }
+      t_ += h;
+      y_ = y1;
+      just_fired_ = -1;
+      std::copy(g1, g1 + kContactEventCount, g0);
+    }
+    r.t = t_;
+    r.state = ScaledState::from(y_.data());
+    return r;
+  }
+
+  StepperCounts counts() const override {
+    StepperCounts c = counts_;
+    c.rhs_evals = rhs_evals_;
+    return c;
+  }
+
+ private:
+  void step(const double* y, double h, double* out) {
+    double k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], tmp[kStateSize];
+    ode_.rhs(t_, y, k1);
+    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + 0.5 * h * k1[i];
+    ode_.rhs(t_ + 0.5 * h, tmp, k2);
+    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + 0.5 * h * k2[i];
+    ode_.rhs(t_ + 0.5 * h, tmp, k3);
+    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + h * k3[i];
+    ode_.rhs(t_ + h, tmp, k4);
+    for (int i = 0; i < kStateSize; ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    rhs_evals_ += 4;
+    ++counts_.steps;
+  }
+
+  DiscOde& ode_;
+  double dt_;
+  int just_fired_ = -1;  // event located at the end of the previous advance
+  double t_ = 0;
+  std::array<double, kStateSize> y_{};
+  StepperCounts counts_;
+  long rhs_evals_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<ContactStepper> make_cvode_stepper(DiscOde& ode, const SolverOptions& opt) {
+  return std::make_unique<CvodeStepper>(ode, opt);
+}
+std::unique_ptr<ContactStepper> make_rk4_stepper(DiscOde& ode, const SolverOptions& opt) {
+  return std::make_unique<Rk4Stepper>(ode, opt);
+}
+
+}  // namespace drft::detail

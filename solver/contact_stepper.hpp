@@ -1,0 +1,55 @@
+// Private: integrators of the contact phase (CVODE adaptive, or fixed-step RK4),
+// behind one interface so the impact logic and the events are shared.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drft/solver/cvode_integrator.hpp"
+#include "drft/solver/events.hpp"
+#include "drft/solver/force_model.hpp"
+#include "drft/solver/impact.hpp"
+
+namespace drft::detail {
+
+// The scaled equations of motion (physics.md §2.4) as an ODE with the contact events.
+class DiscOde : public OdeSystem {
+ public:
+  DiscOde(const DrftForceModel& model, double rest_speed_scaled) : model_(model), rest_(rest_speed_scaled) {}
+  int rhs(double t, const double* y, double* ydot) override;
+  void roots(double t, const double* y, double* g) override;
+  long rhs_count = 0;  // evaluations made through rhs()
+
+ private:
+  const DrftForceModel& model_;
+  double rest_;
+};
+
+enum class StepStatus { Reached, Event, Failure };
+
+struct StepReport {
+  StepStatus status = StepStatus::Reached;
+  double t = 0;
+  ScaledState state;
+  std::array<int, kContactEventCount> fired{};  // +1 / -1 per event that fired (direction), 0 otherwise
+  std::string message;                          // on Failure
+};
+
+struct StepperCounts {
+  long steps = 0, rhs_evals = 0, root_evals = 0, jac_evals = 0, reinits = 0, error_test_fails = 0,
+       nonlinear_fails = 0;
+};
+
+class ContactStepper {
+ public:
+  virtual ~ContactStepper() = default;
+  virtual void start(double t0, const ScaledState& s) = 0;  // begin a contact phase (re-initialise)
+  virtual StepReport advance(double tout) = 0;             // toward tout; stops at events
+  virtual StepperCounts counts() const = 0;                 // cumulative since construction
+};
+
+std::unique_ptr<ContactStepper> make_cvode_stepper(DiscOde& ode, const SolverOptions& opt);
+std::unique_ptr<ContactStepper> make_rk4_stepper(DiscOde& ode, const SolverOptions& opt);
+
+}  // namespace drft::detail

@@ -1,0 +1,208 @@
+#include "drft/solver/cvode_integrator.hpp"
+
+#include <cmath>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "cvode_compat.hpp"
+#include "drft/common/error.hpp"
+
+namespace drft {
+namespace {
+
+void check(int flag, const char* call) {
+  if (flag < 0) throw SolverError(std::string(call) + " failed: " + CVodeGetReturnFlagName(flag));
+}
+template <class T>
+T* check_ptr(T* p, const char* call) {
+  if (!p) throw SolverError(std::string(call) + " returned null");
+  return p;
+}
+
+struct ContextDeleter { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
+struct VectorDeleter { void operator()(_generic_N_Vector* v) const { N_VDestroy(v); } };
+struct MatrixDeleter { void operator()(_generic_SUNMatrix* m) const { SUNMatDestroy(m); } };
+struct LinSolDeleter { void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); } };
+struct NonlinSolDeleter { void operator()(_generic_SUNNonlinearSolver* s) const { SUNNonlinSolFree(s); } };
+struct CvodeDeleter { void operator()(void* m) const { CVodeFree(&m); } };
+
+}  // namespace
+
+struct CvodeIntegrator::Impl {
+  // Declaration order = construction order; destruction runs in reverse, so the
+  // CVODE memory is freed first and the context last.
+  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
+  std::unique_ptr<_generic_N_Vector, VectorDeleter> y;
+  std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> A;
+  std::unique_ptr<_generic_SUNLinearSolver, LinSolDeleter> LS;
+  std::unique_ptr<_generic_SUNNonlinearSolver, NonlinSolDeleter> NLS;
+  std::unique_ptr<void, CvodeDeleter> mem;
+
+  OdeSystem* system = nullptr;
+  int n = 0, n_roots = 0;
+  CvodeOptions opt;
+  bool initialised = false;
+  CvodeStats totals;         // counters of finished segments (before the last reset)
+  std::exception_ptr error;  // exception thrown inside a callback
+
+  static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      const double* yy = N_VGetArrayPointer(y);
+      double* dd = N_VGetArrayPointer(ydot);
+      const int rc = self->system->rhs(t, yy, dd);
+      if (rc != 0) return rc;
+      for (int i = 0; i < self->n; ++i) {
+        if (!std::isfinite(dd[i])) return 1;  // recoverable: CVODE retries with a smaller step
+      }
+      return 0;
+    } catch (...) {
+      self->error = std::current_exception();
+      return -1;
+    }
+  }
+  static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->system->roots(t, N_VGetArrayPointer(y), g);
+      return 0;
+    } catch (...) {
+      self->error = std::current_exception();
+      return -1;
+    }
+  }
+
+  CvodeStats current() const {
+    CvodeStats s;
+    if (!initialised) return s;
+    long v = 0;
+    CVodeGetNumSteps(mem.get(), &v); s.steps = v;
+    CVodeGetNumRhsEvals(mem.get(), &v); s.rhs_evals = v;
+    CVodeGetNumGEvals(mem.get(), &v); s.root_evals = v;
+    CVodeGetNumErrTestFails(mem.get(), &v); s.error_test_fails = v;
+    CVodeGetNumNonlinSolvConvFails(mem.get(), &v); s.nonlinear_fails = v;
+    if (opt.bdf) {
+      CVodeGetNumLinRhsEvals(mem.get(), &v); s.lin_rhs_evals = v;
+      CVodeGetNumJacEvals(mem.get(), &v); s.jac_evals = v;
+    }
+    return s;
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, int n_state, int n_roots, const CvodeOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.system = &system;
+  m.n = n_state;
+  m.n_roots = n_roots;
+  m.opt = options;
+  SUNContext ctx = nullptr;
+  check(cvode_compat::create_context(&ctx), "SUNContext_Create");
+  m.ctx.reset(ctx);
+  m.y.reset(check_ptr(N_VNew_Serial(n_state, ctx), "N_VNew_Serial"));
+  N_VConst(0.0, m.y.get());
+  m.mem.reset(check_ptr(CVodeCreate(options.bdf ? CV_BDF : CV_ADAMS, ctx), "CVodeCreate"));
+  cvode_compat::silence_errors(m.mem.get(), ctx);
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::reset(double t0, const double* y0) {
+  Impl& m = *impl_;
+  double* y = N_VGetArrayPointer(m.y.get());
+  for (int i = 0; i < m.n; ++i) y[i] = y0[i];
+  void* mem = m.mem.get();
+  if (!m.initialised) {
+    check(CVodeInit(mem, &Impl::rhs_cb, t0, m.y.get()), "CVodeInit");
+    check(CVodeSStolerances(mem, m.opt.rtol, m.opt.atol), "CVodeSStolerances");
+    check(CVodeSetUserData(mem, &m), "CVodeSetUserData");
+    if (m.n_roots > 0) check(CVodeRootInit(mem, m.n_roots, &Impl::root_cb), "CVodeRootInit");
+    check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+    if (m.opt.max_step > 0) check(CVodeSetMaxStep(mem, m.opt.max_step), "CVodeSetMaxStep");
+    if (m.opt.bdf) {
+      m.A.reset(check_ptr(SUNDenseMatrix(m.n, m.n, m.ctx.get()), "SUNDenseMatrix"));
+      m.LS.reset(check_ptr(SUNLinSol_Dense(m.y.get(), m.A.get(), m.ctx.get()), "SUNLinSol_Dense"));
+      check(CVodeSetLinearSolver(mem, m.LS.get(), m.A.get()), "CVodeSetLinearSolver");
+    } else {
+      m.NLS.reset(check_ptr(SUNNonlinSol_FixedPoint(m.y.get(), 0, m.ctx.get()), "SUNNonlinSol_FixedPoint"));
+      check(CVodeSetNonlinearSolver(mem, m.NLS.get()), "CVodeSetNonlinearSolver");
+    }
+    m.initialised = true;
+  } else {
+    const CvodeStats c = m.current();
+    m.totals.steps += c.steps;
+    m.totals.rhs_evals += c.rhs_evals;
+    m.totals.lin_rhs_evals += c.lin_rhs_evals;
+    m.totals.root_evals += c.root_evals;
+    m.totals.jac_evals += c.jac_evals;
+    m.totals.error_test_fails += c.error_test_fails;
+    m.totals.nonlinear_fails += c.nonlinear_fails;
+    check(CVodeReInit(mem, t0, m.y.get()), "CVodeReInit");
+  }
+  m.totals.reinits += 1;
+}
+
+void CvodeIntegrator::set_root_directions(const std::vector<int>& directions) {
+  std::vector<int> d = directions;
+  check(CVodeSetRootDirection(impl_->mem.get(), d.data()), "CVodeSetRootDirection");
+}
+
+AdvanceResult CvodeIntegrator::advance(double tout, double* y) {
+  Impl& m = *impl_;
+  AdvanceResult r;
+  const long used = m.totals.steps + m.current().steps;
+  const long left = m.opt.max_steps - used;
+  if (left <= 0) {
+    r.status = AdvanceStatus::Failure;
+    r.message = "step limit reached (" + std::to_string(m.opt.max_steps) + " steps)";
+    return r;
+  }
+  check(CVodeSetMaxNumSteps(m.mem.get(), left), "CVodeSetMaxNumSteps");
+  sunrealtype t = 0;
+  const int flag = CVode(m.mem.get(), tout, m.y.get(), &t, CV_NORMAL);
+  if (m.error) {
+    auto e = m.error;
+    m.error = nullptr;
+    std::rethrow_exception(e);
+  }
+  const double* yy = N_VGetArrayPointer(m.y.get());
+  for (int i = 0; i < m.n; ++i) y[i] = yy[i];
+  r.t = t;
+  if (flag == CV_ROOT_RETURN) {
+    r.status = AdvanceStatus::Root;
+    r.roots.assign(m.n_roots, 0);
+    check(CVodeGetRootInfo(m.mem.get(), r.roots.data()), "CVodeGetRootInfo");
+  } else if (flag < 0) {
+    r.status = AdvanceStatus::Failure;
+    r.message = flag == CV_TOO_MUCH_WORK ? "step limit reached (" + std::to_string(m.opt.max_steps) + " steps)"
+                                         : std::string("CVode: ") + CVodeGetReturnFlagName(flag);
+  }
+  return r;
+}
+
+void CvodeIntegrator::interpolate(double t, double* y) const {
+  N_Vector v = N_VClone(impl_->y.get());
+  check(CVodeGetDky(impl_->mem.get(), t, 0, v), "CVodeGetDky");
+  const double* vv = N_VGetArrayPointer(v);
+  for (int i = 0; i < impl_->n; ++i) y[i] = vv[i];
+  N_VDestroy(v);
+}
+
+CvodeStats CvodeIntegrator::stats() const {
+  CvodeStats s = impl_->totals;
+  const CvodeStats c = impl_->current();
+  s.steps += c.steps;
+  s.rhs_evals += c.rhs_evals;
+  s.lin_rhs_evals += c.lin_rhs_evals;
+  s.root_evals += c.root_evals;
+  s.jac_evals += c.jac_evals;
+  s.error_test_fails += c.error_test_fails;
+  s.nonlinear_fails += c.nonlinear_fails;
+  return s;
+}
+
+}  // namespace drft

@@ -1,0 +1,13 @@
+#include "drft/solver/events.hpp"
+
+#include <cmath>
+
+namespace drft {
+
+void contact_event_values(const ScaledState& s, double rest_speed_scaled, double* g) {
+  g[static_cast<int>(EventId::SurfaceExit)] = s.depth();
+  g[static_cast<int>(EventId::MaxDepth)] = s.vz;
+  g[static_cast<int>(EventId::Rest)] = std::hypot(s.vx, s.vz) + std::fabs(s.omega) - rest_speed_scaled;
+}
+
+}  // namespace drft

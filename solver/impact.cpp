@@ -1,0 +1,199 @@
+#include "drft/solver/impact.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "contact_stepper.hpp"
+#include "drft/solver/outcome.hpp"
+#include "flight.hpp"
+
+namespace drft {
+
+std::string to_string(Outcome o) {
+  switch (o) {
+    case Outcome::Ricochet: return "ricochet";
+    case Outcome::RollOut: return "roll_out";
+    case Outcome::FullStop: return "full_stop";
+    case Outcome::Unresolved: return "unresolved";
+  }
+  return "unresolved";
+}
+
+std::string to_string(SolverMethod m) {
+  switch (m) {
+    case SolverMethod::Bdf: return "bdf";
+    case SolverMethod::Adams: return "adams";
+    case SolverMethod::FixedRk4: return "fixed_rk4";
+  }
+  return "bdf";
+}
+
+struct ImpactSolver::Impl {
+  ImpactSpec setup;
+  DrftForceModel model;
+  detail::DiscOde ode;
+  std::unique_ptr<detail::ContactStepper> stepper;
+
+  explicit Impl(const ImpactSpec& s)
+      : setup(s), model(scale_medium(s.medium, s.projectile), s.solver.integration),
+        ode(model, s.outcome.rest_speed_scaled),
+        stepper(s.solver.method == SolverMethod::FixedRk4 ? detail::make_rk4_stepper(ode, s.solver)
+                                                          : detail::make_cvode_stepper(ode, s.solver)) {}
+};
+
+namespace {
+
+// Everything one solve accumulates.
+struct Run {
+  const ImpactSpec& spec;
+  ImpactResult result;
+  double next_sample = 0;
+
+  void event(const char* name, double t, const ScaledState& s) { result.events.push_back({name, t, s}); }
+  void sample(double t, const ScaledState& s) {
+    if (spec.output.trajectory) result.trajectory.push_back({t, s});
+  }
+  void note_depth(double t, const ScaledState& s) {
+    if (s.depth() > result.max_depth_over_radius) {
+      result.max_depth_over_radius = s.depth();
+      result.t_max_depth_scaled = t;
+      result.x_at_max_depth = s.x;
+    }
+  }
+  // Exact samples of a flight from (t0, s0) over [t0, t1).
+  void sample_flight(double t0, const ScaledState& s0, double t1) {
+    if (!spec.output.trajectory) return;
+    const double every = spec.output.sample_every_scaled;
+    for (; next_sample < t1; next_sample += every) {
+      if (next_sample >= t0) sample(next_sample, detail::fly(s0, next_sample - t0));
+    }
+  }
+};
+
+ScaledState launch_state(const LaunchSpec& l) {
+  ScaledState s;
+  s.x = 0;
+  s.z = -1.0 - l.height_over_radius;
+  s.vx = l.direction * l.froude * std::cos(l.angle_rad);
+  s.vz = l.froude * std::sin(l.angle_rad);
+  s.omega = l.spin_scaled;
+  return s;
+}
+
+}  // namespace
+
+ImpactSolver::ImpactSolver(const ImpactSpec& setup) : impl_(std::make_unique<Impl>(setup)) {}
+ImpactSolver::~ImpactSolver() = default;
+
+ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  const ImpactSpec& spec = m.setup;
+  const double t_max = spec.solver.t_max_scaled;
+  const detail::StepperCounts c0 = m.stepper->counts();
+
+  Run run{spec, {}, 0.0};
+  ImpactResult& res = run.result;
+  double t = 0;
+  ScaledState s = launch_state(launch);
+  run.event("launch", t, s);
+  bool done = false;
+
+  while (!done) {
+    // ---- exact free flight to the surface -------------------------------
+    const double tf = detail::time_to_surface(s);
+    if (t + tf >= t_max) {
+      run.sample_flight(t, s, t_max);
+      s = detail::fly(s, t_max - t);
+      t = t_max;
+      res.outcome = Outcome::Unresolved;
+      res.reason = "t_max reached in free flight";
+      run.event("t_max", t, s);
+      break;
+    }
+    run.sample_flight(t, s, t + tf);
+    s = detail::fly(s, tf);
+    s.z = -1.0;  // exactly touching
+    t += tf;
+    if (res.contact_time_scaled < 0) res.contact_time_scaled = t;
+    run.event("surface_entry", t, s);
+    run.sample(t, s);
+
+    // ---- contact phase: integrate with events ---------------------------
+    m.stepper->start(t, s);
+    const double every = spec.output.sample_every_scaled;
+    const bool dense = spec.output.trajectory;
+    while (true) {
+      while (dense && run.next_sample <= t) run.next_sample += every;
+      const double tout = dense ? std::min(run.next_sample, t_max) : t_max;
+      const detail::StepReport r = m.stepper->advance(tout);
+      t = r.t;
+      s = r.state;
+      if (r.status == detail::StepStatus::Failure) {
+        res.outcome = Outcome::Unresolved;
+        res.reason = "solver failure: " + r.message;
+        run.event("failure", t, s);
+        done = true;
+        break;
+      }
+      if (r.status == detail::StepStatus::Reached) {
+        run.sample(t, s);
+        if (t >= t_max) {
+          res.outcome = Outcome::Unresolved;
+          res.reason = "t_max reached in contact";
+          run.event("t_max", t, s);
+          done = true;
+          break;
+        }
+        continue;
+      }
+      // Events (at most one handled per return, in table order).
+      run.sample(t, s);
+      if (r.fired[static_cast<int>(EventId::MaxDepth)] != 0) {
+        run.event("max_depth", t, s);
+        run.note_depth(t, s);
+      }
+      if (r.fired[static_cast<int>(EventId::Rest)] != 0) {
+        run.event("rest", t, s);
+        run.note_depth(t, s);
+        classify_at_rest(spec.outcome, res, s);
+        done = true;
+        break;
+      }
+      if (r.fired[static_cast<int>(EventId::SurfaceExit)] != 0) {
+        run.event("surface_exit", t, s);
+        const double apex = 0.5 * s.vz * s.vz;  // apex height of the lowest point / R
+        if (apex >= spec.outcome.ricochet_min_apex_over_radius) {
+          res.outcome = Outcome::Ricochet;
+          done = true;
+          // Exact ballistic arc until the lowest point is back at the surface (for plots).
+          const double t_land = detail::time_to_surface(s);
+          run.sample_flight(t, s, std::min(t + t_land, t_max));
+        }
+        break;  // guarded hop: back to free flight
+      }
+    }
+  }
+
+  res.end_time_scaled = t;
+  res.final_state = s;
+  if (res.outcome != Outcome::Ricochet && res.contact_time_scaled >= 0) run.note_depth(t, s);
+  const detail::StepperCounts c1 = m.stepper->counts();
+  res.stats.steps = c1.steps - c0.steps;
+  res.stats.rhs_evals = c1.rhs_evals - c0.rhs_evals;
+  res.stats.root_evals = c1.root_evals - c0.root_evals;
+  res.stats.jac_evals = c1.jac_evals - c0.jac_evals;
+  res.stats.reinits = c1.reinits - c0.reinits;
+  res.stats.error_test_fails = c1.error_test_fails - c0.error_test_fails;
+  res.stats.nonlinear_fails = c1.nonlinear_fails - c0.nonlinear_fails;
+  res.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+ImpactResult run_impact(const ImpactSpec& spec) {
+  ImpactSolver solver(spec);
+  return solver.solve(spec.launch);
+}
+
+}  // namespace drft

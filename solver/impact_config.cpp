@@ -1,0 +1,175 @@
+#include "drft/solver/impact_config.hpp"
+
+#include "drft/common/config_reader.hpp"
+#include "drft/common/units.hpp"
+
+namespace drft {
+
+double read_gravity(const Json& value, const std::string& path) {
+  if (value.is_string()) {
+    if (auto g = gravity_preset(value.get<std::string>())) return *g;
+    throw ConfigError(path, path + " = " + json_brief(value) + ": unknown gravity preset; valid: " +
+                                gravity_preset_names() + ", or a number [m/s^2]");
+  }
+  return ConfigReader::check_number(value, path, Range::open(0.0, 1e3, "m/s^2"));
+}
+
+Projectile read_projectile(ConfigReader& r) {
+  Projectile p;
+  p.radius_m = r.number("radius_m", p.radius_m, Range::open(0.0, 100.0, "m"));
+  const auto density = r.optional_number("density_kgpm3", Range::open(0.0, 1e6, "kg/m^3"));
+  const auto mass = r.optional_number("mass_per_length_kgpm", Range::open(0.0, 1e9, "kg/m"));
+  if (density && mass) {
+    r.fail("mass_per_length_kgpm", "give either density_kgpm3 or mass_per_length_kgpm, not both");
+  }
+  const double rho = density.value_or(2500.0);
+  p.mass_per_length_kgpm = mass ? *mass : rho * kPi * p.radius_m * p.radius_m;
+  p.inertia_factor = r.number("inertia_factor", 0.5, Range::open_closed(0.0, 1.0));
+  r.finish();
+  return p;
+}
+
+namespace {
+ForceModelOptions read_integration(ConfigReader& r, SolverMethod method) {
+  ForceModelOptions f;
+  const std::string default_mode = method == SolverMethod::FixedRk4 ? "polygon" : "arc";
+  f.mode = r.choice("mode", default_mode, {"arc", "polygon"}) == "arc" ? IntegrationMode::Arc
+                                                                      : IntegrationMode::Polygon;
+  f.order = static_cast<int>(r.integer("order", f.order, 1, 100));
+  f.segments = static_cast<int>(r.integer("segments", f.segments, 3, 100000));
+  f.v_reg = r.number("v_reg_scaled", f.v_reg, Range::closed(0.0, 1.0));
+  r.finish();
+  return f;
+}
+}  // namespace
+
+SolverOptions read_solver_options(ConfigReader& r) {
+  SolverOptions s;
+  const std::string m = r.choice("method", "bdf", {"bdf", "adams", "fixed_rk4"});
+  s.method = m == "bdf" ? SolverMethod::Bdf : (m == "adams" ? SolverMethod::Adams : SolverMethod::FixedRk4);
+  s.rtol = r.number("rtol", s.rtol, Range::open_closed(0.0, 0.1));
+  s.atol_scaled = r.number("atol_scaled", s.atol_scaled, Range::open_closed(0.0, 0.1));
+  s.max_steps = static_cast<long>(r.integer("max_steps", s.max_steps, 1, 1000000000));
+  s.t_max_scaled = r.number("t_max_scaled", s.t_max_scaled, Range::open_closed(0.0, 1e6));
+  s.dt_scaled = r.number("dt_scaled", s.dt_scaled, Range::open_closed(0.0, 1.0));
+  s.max_step_scaled = r.number("max_step_scaled", s.max_step_scaled, Range::open_closed(0.0, 1e6));
+  if (auto integ = r.optional_object("integration")) {
+    s.integration = read_integration(*integ, s.method);
+  } else {
+    const Json empty = Json::object();
+    ConfigReader e(empty, r.path_of("integration"));
+    s.integration = read_integration(e, s.method);
+  }
+  r.finish();
+  return s;
+}
+
+OutcomeOptions read_outcome_options(ConfigReader& r) {
+  OutcomeOptions o;
+  o.kappa = r.number("kappa", o.kappa, Range::open_closed(0.0, 1.0));
+  o.rollout_travel_over_radius = r.number("rollout_travel_over_radius", o.rollout_travel_over_radius,
+                                          Range::closed(0.0, 1e6));
+  o.rest_speed_scaled = r.number("rest_speed_scaled", o.rest_speed_scaled, Range::open_closed(0.0, 10.0));
+  o.ricochet_min_apex_over_radius =
+      r.number("ricochet_min_apex_over_radius", o.ricochet_min_apex_over_radius, Range::closed(0.0, 1e3));
+  r.finish();
+  return o;
+}
+
+OutputOptions read_output_options(ConfigReader& r) {
+  OutputOptions o;
+  o.trajectory = r.boolean("trajectory", o.trajectory);
+  o.sample_every_scaled = r.number("sample_every_scaled", o.sample_every_scaled, Range::open_closed(0.0, 1e3));
+  r.finish();
+  return o;
+}
+
+LaunchSpec read_launch(ConfigReader& r, double g, double radius_m) {
+  LaunchSpec l;
+  const auto fr = r.optional_number("froude", Range::open_closed(0.0, 1000.0));
+  const auto v = r.optional_number("speed_mps", Range::open_closed(0.0, 1e4, "m/s"));
+  if (fr && v) r.fail("speed_mps", "give either froude or speed_mps, not both");
+  if (!fr && !v) r.fail("froude", "required: launch.froude or launch.speed_mps");
+  l.froude = fr ? *fr : froude(*v, g, radius_m);
+  l.angle_rad = deg_to_rad(r.require_number("angle_deg", Range::open_closed(0.0, 90.0, "deg")));
+  l.height_over_radius = r.number("height_over_radius", 0.0, Range::closed(0.0, 1e4));
+  const double spin = r.number("spin_radps", 0.0, Range::closed(-1e6, 1e6, "rad/s"));
+  l.spin_scaled = spin * time_scale(g, radius_m);
+  r.finish();
+  return l;
+}
+
+ImpactSpec read_impact_config(const Json& root, const std::string& config_dir) {
+  ConfigReader r(root, "");
+  ImpactSpec spec;
+  r.string("description", "");
+  const Json* g = r.raw("gravity");
+  spec.gravity_mps2 = g ? read_gravity(*g, "gravity") : 9.81;
+  if (auto p = r.optional_object("projectile")) {
+    spec.projectile = read_projectile(*p);
+  } else {
+    const Json empty = Json::object();
+    ConfigReader e(empty, "projectile");
+    spec.projectile = read_projectile(e);
+  }
+  const Json* med = r.raw("medium");
+  spec.medium = resolve_medium(med ? *med : Json("generic_li2013"), "medium", config_dir);
+  ConfigReader launch = r.object("launch");
+  spec.launch = read_launch(launch, spec.gravity_mps2, spec.projectile.radius_m);
+  const Json empty = Json::object();
+  auto solver = r.optional_object("solver");
+  ConfigReader solver_r = solver ? *solver : ConfigReader(empty, "solver");
+  spec.solver = read_solver_options(solver_r);
+  auto outcome = r.optional_object("outcome");
+  ConfigReader outcome_r = outcome ? *outcome : ConfigReader(empty, "outcome");
+  spec.outcome = read_outcome_options(outcome_r);
+  auto output = r.optional_object("output");
+  ConfigReader output_r = output ? *output : ConfigReader(empty, "output");
+  spec.output = read_output_options(output_r);
+  r.finish();
+  return spec;
+}
+
+Json projectile_to_json(const Projectile& p) {
+  return {{"radius_m", p.radius_m}, {"mass_per_length_kgpm", p.mass_per_length_kgpm},
+          {"inertia_factor", p.inertia_factor}};
+}
+
+Json solver_options_to_json(const SolverOptions& s) {
+  return {{"method", to_string(s.method)},
+          {"rtol", s.rtol},
+          {"atol_scaled", s.atol_scaled},
+          {"max_steps", s.max_steps},
+          {"t_max_scaled", s.t_max_scaled},
+          {"dt_scaled", s.dt_scaled},
+          {"max_step_scaled", s.max_step_scaled},
+          {"integration",
+           {{"mode", s.integration.mode == IntegrationMode::Arc ? "arc" : "polygon"},
+            {"order", s.integration.order},
+            {"segments", s.integration.segments},
+            {"v_reg_scaled", s.integration.v_reg}}}};
+}
+
+Json outcome_options_to_json(const OutcomeOptions& o) {
+  return {{"kappa", o.kappa},
+          {"rollout_travel_over_radius", o.rollout_travel_over_radius},
+          {"rest_speed_scaled", o.rest_speed_scaled},
+          {"ricochet_min_apex_over_radius", o.ricochet_min_apex_over_radius}};
+}
+
+Json impact_spec_to_json(const ImpactSpec& spec) {
+  const double tscale = time_scale(spec.gravity_mps2, spec.projectile.radius_m);
+  return {{"gravity", spec.gravity_mps2},
+          {"projectile", projectile_to_json(spec.projectile)},
+          {"medium", medium_to_json(spec.medium)},
+          {"launch",
+           {{"froude", spec.launch.froude},
+            {"angle_deg", rad_to_deg(spec.launch.angle_rad)},
+            {"height_over_radius", spec.launch.height_over_radius},
+            {"spin_radps", spec.launch.spin_scaled / tscale}}},
+          {"solver", solver_options_to_json(spec.solver)},
+          {"outcome", outcome_options_to_json(spec.outcome)},
+          {"output", {{"trajectory", spec.output.trajectory}, {"sample_every_scaled", spec.output.sample_every_scaled}}}};
+}
+
+}  // namespace drft
