@@ -1,0 +1,161 @@
+// Bed builder: packing fraction of a settled polydisperse bed, determinism,
+// bed files round trip, imports, re-gravitation.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "drft/common/error.hpp"
+#include "drft/dem/bed.hpp"
+#include "drft/dem/bed_io.hpp"
+
+namespace drft::dem {
+namespace {
+
+ContactLaw bed_law() {
+  ContactParams p;
+  p.youngs_modulus_pa = 5e9;  // disc masses: static overlap ~0.5 % of d at 20 grains depth
+  p.restitution = 0.5;
+  p.friction = 0.5;
+  return make_contact_law(p);
+}
+
+DepositSpec small_deposit(int n, std::uint64_t seed) {
+  DepositSpec s;
+  s.grain_count = n;
+  s.mean_diameter_m = 2.4e-3;
+  s.width_m = 25 * 2.4e-3;
+  s.seed = seed;
+  s.settle.ke_fraction = 1e-4;
+  s.settle.max_time_s = 2.0;
+  return s;
+}
+
+const Bed& settled_500() {
+  static const Bed bed = [] {
+    SettleReport rep;
+    Bed b = build_bed(small_deposit(500, 3), bed_law(), &rep);
+    std::printf("500-grain bed: settled in %.3f s (%lld steps, dt %.3g s), KE/(m g d) = %.2e, "
+                "max overlap %.3f %% of d\n",
+                rep.time_s, static_cast<long long>(rep.steps), rep.dt_s, rep.ke_per_grain_over_mgd,
+                100 * rep.max_overlap_over_diameter);
+    EXPECT_TRUE(rep.converged);
+    return b;
+  }();
+  return bed;
+}
+
+TEST(BedBuilder, FiveHundredGrainBedSettlesToPackingFractionOfA2DPacking) {
+  const Bed& bed = settled_500();
+  const double phi = packing_fraction(bed, 3 * 2.4e-3);
+  std::printf("packing fraction %.4f, depth %.4f m\n", phi, bed.walls.floor_z_m);
+  EXPECT_GE(phi, 0.78);
+  EXPECT_LE(phi, 0.86);
+  EXPECT_NEAR(bed.surface_z_m, 0.0, 1e-15);
+  EXPECT_NEAR(measure_surface_z(bed.grains, bed.walls), 0.0, 1e-12);
+  EXPECT_GT(bed.contacts.pairs.size(), 400u);  // the settled bed carries its contact history
+}
+
+TEST(BedBuilder, SameSeedGivesBitIdenticalBeds) {
+  const Bed a = build_bed(small_deposit(120, 9), bed_law());
+  const Bed b = build_bed(small_deposit(120, 9), bed_law());
+  ASSERT_EQ(a.grains.size(), b.grains.size());
+  EXPECT_EQ(a.grains.x_m, b.grains.x_m);
+  EXPECT_EQ(a.grains.z_m, b.grains.z_m);
+  EXPECT_EQ(a.grains.vx_mps, b.grains.vx_mps);
+  EXPECT_EQ(a.grains.omega_radps, b.grains.omega_radps);
+  ASSERT_EQ(a.contacts.pairs.size(), b.contacts.pairs.size());
+  for (std::size_t k = 0; k < a.contacts.pairs.size(); ++k) {
+    EXPECT_EQ(a.contacts.pairs[k].xi_t_m, b.contacts.pairs[k].xi_t_m);
+  }
+  const Bed c = build_bed(small_deposit(120, 10), bed_law());
+  EXPECT_NE(a.grains.x_m, c.grains.x_m);
+}
+
+TEST(BedFile, SaveLoadRoundTripIsExact) {
+  const Bed& bed = settled_500();
+  const std::string path = (std::filesystem::temp_directory_path() / "drft_bed_roundtrip.bed").string();
+  save_bed(bed, path);
+  const Bed back = load_bed(path);
+  EXPECT_EQ(back.grains.x_m, bed.grains.x_m);
+  EXPECT_EQ(back.grains.z_m, bed.grains.z_m);
+  EXPECT_EQ(back.grains.radius_m, bed.grains.radius_m);
+  EXPECT_EQ(back.grains.mass_kg, bed.grains.mass_kg);
+  EXPECT_EQ(back.grains.vz_mps, bed.grains.vz_mps);
+  ASSERT_EQ(back.contacts.pairs.size(), bed.contacts.pairs.size());
+  EXPECT_EQ(back.contacts.pairs.back().xi_t_m, bed.contacts.pairs.back().xi_t_m);
+  EXPECT_EQ(back.contacts.walls.size(), bed.contacts.walls.size());
+  EXPECT_EQ(back.walls.floor_z_m, bed.walls.floor_z_m);
+  std::filesystem::remove(path);
+}
+
+TEST(BedFile, BadFileNamesFileAndLine) {
+  const std::string path = (std::filesystem::temp_directory_path() / "drft_bad.bed").string();
+  {
+    std::ofstream f(path);
+    f << "drft-dem-bed 1\n{\"gravity_mps2\":9.81,\"surface_z_m\":0,\"mass_model\":\"disc\","
+         "\"density_kgpm3\":2500,\"inertia_factor\":0.5,\"walls\":{\"has_floor\":true,\"floor_z_m\":0.1,"
+         "\"has_sides\":true,\"left_x_m\":0,\"right_x_m\":0.1}}\ngrains 2\n0 0 0 0 0 0 0 0.001\n1 0 0 0 0 0 0 -1\n";
+  }
+  try {
+    load_bed(path);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":5:"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(BedImport, LammpsDumpDataAndTableGiveTheSameBed) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string dump = (dir / "drft_import.dump").string();
+  const std::string data = (dir / "drft_import.data").string();
+  const std::string table = (dir / "drft_import.txt").string();
+  // Three grains in the LAMMPS frame (y up); two frames in the dump, the last is used.
+  write(dump,
+        "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS pp ff pp\n0 1\n0 1\n-0.5 0.5\n"
+        "ITEM: ATOMS id type x y z radius\n1 1 9 9 0 0.001\n2 1 9 9 0 0.001\n3 1 9 9 0 0.001\n"
+        "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS pp ff pp\n0 1\n0 1\n-0.5 0.5\n"
+        "ITEM: ATOMS id type radius x y z vx vy\n2 1 0.0012 0.004 0.0011 0 0.1 0.2\n"
+        "1 1 0.001 0.001 0.001 0 0 0\n3 1 0.0009 0.0065 0.0009 0 0 0\n");
+  write(data,
+        "LAMMPS data file\n\n3 atoms\n1 atom types\n0 0.01 xlo xhi\n0 0.01 ylo yhi\n-0.5 0.5 zlo zhi\n\n"
+        "Atoms # sphere\n\n1 1 0.002 2500 0.001 0.001 0\n2 1 0.0024 2500 0.004 0.0011 0\n"
+        "3 1 0.0018 2500 0.0065 0.0009 0\n\nVelocities\n\n1 0 0 0 0 0 0\n2 0.1 0.2 0 0 0 0\n3 0 0 0 0 0 0\n");
+  write(table, "# id x y radius\n1 0.001 0.001 0.001\n2 0.004 0.0011 0.0012\n3 0.0065 0.0009 0.0009\n");
+  ImportOptions o;
+  const Bed a = import_bed(dump, o), b = import_bed(data, o), c = import_bed(table, o);
+  ASSERT_EQ(a.grains.size(), 3u);
+  EXPECT_EQ(a.grains.x_m, b.grains.x_m);
+  EXPECT_EQ(a.grains.z_m, b.grains.z_m);
+  EXPECT_EQ(a.grains.x_m, c.grains.x_m);
+  EXPECT_EQ(a.grains.radius_m, c.grains.radius_m);
+  EXPECT_EQ(a.grains.vz_mps, b.grains.vz_mps);
+  // y up -> z down: the floor is the lowest grain bottom, the top lies above it.
+  EXPECT_GT(a.walls.floor_z_m, 0.0);
+  EXPECT_DOUBLE_EQ(a.walls.left_x_m, 0.0);
+  double vz = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) if (a.grains.radius_m[i] == 0.0012) vz = a.grains.vz_mps[i];
+  EXPECT_DOUBLE_EQ(vz, -0.2);
+  for (const auto& p : {dump, data, table}) std::filesystem::remove(p);
+}
+
+TEST(Regravitate, MoonBedKeepsPacking) {
+  Bed bed = settled_500();
+  const double phi_earth = packing_fraction(bed, 3 * 2.4e-3);
+  SettleSpec relax;
+  relax.ke_fraction = 1e-4;
+  relax.max_time_s = 0.5;
+  const SettleReport rep = regravitate_bed(bed, bed_law(), 1.62, relax, 1e-5);
+  const double phi_moon = packing_fraction(bed, 3 * 2.4e-3);
+  std::printf("regravitated to 1.62: %.3f s, phi %.4f -> %.4f\n", rep.time_s, phi_earth, phi_moon);
+  EXPECT_DOUBLE_EQ(bed.gravity_mps2, 1.62);
+  EXPECT_NEAR(phi_moon, phi_earth, 0.01);
+  EXPECT_LT(phi_moon, phi_earth + 1e-3);  // depressurised: overlaps shrink, never compacts
+}
+
+}  // namespace
+}  // namespace drft::dem
