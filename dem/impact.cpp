@@ -1,5 +1,6 @@
 #include "drft/dem/impact.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -72,6 +73,9 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   const double t_max = o.t_max_scaled * tscale;
   const double dwell = o.rest_dwell_scaled * tscale;
   const double edge = 2.0 * 2.0 * bed.grains.max_radius();
+  const std::int64_t frame_every =
+      cb.frame_every_s > 0.0 ? std::max<std::int64_t>(1, std::llround(cb.frame_every_s / ts.dt_s)) : 0;
+  if (cb.frame && frame_every > 0) cb.frame(sim);
   double rest_since = -1.0;
   r.trajectory.push_back(sample(sim, sim.disc(k)));
   const int every = std::max(1, spec.sample_every_steps);
@@ -86,7 +90,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
       r.x_at_max_depth_m = b.x_m;
     }
     if (sim.steps() % every == 0) r.trajectory.push_back(sample(sim, b));
-    if (cb.frame && cb.frame_every_steps > 0 && sim.steps() % cb.frame_every_steps == 0) cb.frame(sim);
+    if (cb.frame && frame_every > 0 && sim.steps() % frame_every == 0) cb.frame(sim);
     if (cb.progress && sim.steps() % 1000 == 0) cb.progress(sim.time_s(), t_max);
 
     const bool touched = r.first_contact_s >= 0.0;
@@ -127,7 +131,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
     }
   }
   if (r.trajectory.back().t_s != sim.time_s()) r.trajectory.push_back(sample(sim, sim.disc(k)));
-  if (cb.frame && cb.frame_every_steps > 0) cb.frame(sim);
+  if (cb.frame && frame_every > 0 && sim.steps() % frame_every != 0) cb.frame(sim);
   r.end_time_s = sim.time_s();
   r.steps = sim.steps();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -18,6 +18,9 @@ IntrusionResult drive(Simulation& sim, const Bed& bed, Body& (Simulation::*get)(
   IntrusionResult r;
   const auto total_steps = static_cast<std::int64_t>(std::ceil(travel / (speed * sim.dt_s())));
   const int n = std::max(1, every);
+  const std::int64_t frame_every =
+      cb.frame_every_s > 0.0 ? std::max<std::int64_t>(1, std::llround(cb.frame_every_s / sim.dt_s())) : 0;
+  if (cb.frame && frame_every > 0) cb.frame(sim);
   IntrusionSample acc;
   int in_window = 0;
   for (std::int64_t s = 0; s < total_steps; ++s) {
@@ -38,7 +41,7 @@ IntrusionResult drive(Simulation& sim, const Bed& bed, Body& (Simulation::*get)(
       acc = IntrusionSample{};
       in_window = 0;
     }
-    if (cb.frame && cb.frame_every_steps > 0 && sim.steps() % cb.frame_every_steps == 0) cb.frame(sim);
+    if (cb.frame && frame_every > 0 && sim.steps() % frame_every == 0) cb.frame(sim);
     if (cb.progress && sim.steps() % 1000 == 0) cb.progress(speed * sim.time_s(), travel);
   }
   r.steps = sim.steps();

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   // subcommands are registered here (see commands.hpp)
   drft::cli::add_run_command(app, exit_code);
+  drft::cli::add_map_command(app, exit_code);
+  drft::cli::add_dem_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -84,7 +84,7 @@ struct ImpactResult {
 
 struct ImpactCallbacks {
   std::function<void(const Simulation&)> frame;  // called every frame_every_steps
-  std::int64_t frame_every_steps = 0;            // 0: no frames
+  double frame_every_s = 0.0;                    // 0: no frames
   ProgressFn progress;                           // (t, t_max)
 };
 

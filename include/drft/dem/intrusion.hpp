@@ -69,7 +69,7 @@ struct IntrusionResult {
 
 struct IntrusionCallbacks {
   std::function<void(const Simulation&)> frame;
-  std::int64_t frame_every_steps = 0;
+  double frame_every_s = 0.0;  // 0: no frames
   ProgressFn progress;  // (travelled, travel)
 };
 

@@ -66,6 +66,8 @@ class Simulation {
   Particles& mutable_grains() { return grains_; }
   void refresh();
 
+  int disc_count() const { return static_cast<int>(discs_.size()); }
+  int plate_count() const { return static_cast<int>(plates_.size()); }
   DiscBody& disc(int k) { return discs_[static_cast<std::size_t>(k)].body; }
   const DiscBody& disc(int k) const { return discs_[static_cast<std::size_t>(k)].body; }
   PlateBody& plate(int k) { return plates_[static_cast<std::size_t>(k)].body; }

@@ -1,0 +1,281 @@
+#include "drft/dem/dem_config.hpp"
+
+#include <filesystem>
+
+#include "drft/common/config_reader.hpp"
+#include "drft/common/error.hpp"
+#include "drft/common/units.hpp"
+
+namespace drft::dem {
+
+namespace {
+
+std::string resolve_path(const std::string& p, const std::string& dir) {
+  const std::filesystem::path path(p);
+  if (path.is_absolute() || dir.empty()) return p;
+  return (std::filesystem::path(dir) / path).lexically_normal().string();
+}
+
+ContactParams read_contact(ConfigReader& root, nlohmann::json& resolved) {
+  ContactParams c;
+  if (auto r = root.optional_object("contact")) c = read_contact_params(*r);
+  make_contact_law(c);  // combination checks
+  resolved["contact"] = to_json(c);
+  return c;
+}
+
+SettleSpec read_settle(ConfigReader& r, SettleSpec s) {
+  s.ke_fraction = r.number("ke_fraction", s.ke_fraction, Range::open(0.0, 1.0));
+  s.min_time_s = r.number("min_time_s", s.min_time_s, Range::non_negative("s"));
+  s.max_time_s = r.number("max_time_s", s.max_time_s, Range::positive("s"));
+  s.check_every_s = r.number("check_every_s", s.check_every_s, Range::non_negative("s"));
+  r.finish();
+  return s;
+}
+
+nlohmann::json to_json(const SettleSpec& s) {
+  return {{"ke_fraction", s.ke_fraction}, {"min_time_s", s.min_time_s}, {"max_time_s", s.max_time_s},
+          {"check_every_s", s.check_every_s}};
+}
+
+void read_time(ConfigReader& root, double& dt, double& steps_per_contact, nlohmann::json& resolved) {
+  if (auto r = root.optional_object("time")) {
+    dt = r->number("dt_s", dt, Range::non_negative("s"));
+    steps_per_contact = r->number("steps_per_contact", steps_per_contact, Range::closed(5.0, 1e5));
+    r->finish();
+  }
+  resolved["time"] = {{"dt_s", dt}, {"steps_per_contact", steps_per_contact}};
+}
+
+OutputSpec read_output(ConfigReader& root, nlohmann::json& resolved, int default_every) {
+  OutputSpec o;
+  o.sample_every_steps = default_every;
+  if (auto r = root.optional_object("output")) {
+    o.sample_every_steps = static_cast<int>(r->integer("sample_every_steps", o.sample_every_steps, 1, 1000000));
+    o.frame_every_s = r->number("frame_every_s", 0.0, Range::non_negative("s"));
+    const std::string f = r->choice("frames", "both", {"both", "dump", "vtk", "none"});
+    o.frames = f == "dump" ? FrameFormat::Dump : f == "vtk" ? FrameFormat::Vtk : f == "none" ? FrameFormat::None
+                                                                                          : FrameFormat::Both;
+    r->finish();
+  }
+  const char* names[] = {"none", "dump", "vtk", "both"};
+  resolved["output"] = {{"sample_every_steps", o.sample_every_steps}, {"frame_every_s", o.frame_every_s},
+                        {"frames", names[static_cast<int>(o.frames)]}};
+  return o;
+}
+
+std::optional<double> read_optional_gravity(ConfigReader& root, nlohmann::json& resolved) {
+  const Json* g = root.raw("gravity");
+  if (g == nullptr) return std::nullopt;
+  const double v = read_gravity(*g, root.path_of("gravity"));
+  resolved["gravity_mps2"] = v;
+  return v;
+}
+
+SettleSpec relax_defaults() {
+  SettleSpec s;
+  s.ke_fraction = 1e-4;
+  s.max_time_s = 2.0;
+  return s;
+}
+
+}  // namespace
+
+double read_gravity(const nlohmann::json& v, const std::string& path) {
+  if (v.is_string()) {
+    if (const auto g = gravity_preset(v.get<std::string>())) return *g;
+    throw ConfigError(path, path + " = " + json_brief(v) + ": unknown gravity preset; valid: " +
+                                gravity_preset_names() + ", or a number [m/s^2]");
+  }
+  return ConfigReader::check_number(v, path, Range::open(0.0, 1e3, "m/s^2"));
+}
+
+BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
+  ConfigReader root(root_json, "");
+  BedJob job;
+  nlohmann::json& res = job.resolved;
+  job.contact = read_contact(root, res);
+  DepositSpec& d = job.deposit;
+  d.gravity_mps2 = read_optional_gravity(root, res).value_or(9.81);
+  res["gravity_mps2"] = d.gravity_mps2;
+  d.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, 1LL << 62));
+  res["seed"] = d.seed;
+  if (auto g = root.optional_object("grains")) {
+    d.grain_count = static_cast<int>(g->integer("count", d.grain_count, 1, 10000000));
+    d.mean_diameter_m = g->number("mean_diameter_m", d.mean_diameter_m, Range::open(0.0, 10.0, "m"));
+    d.polydispersity = g->number("polydispersity", d.polydispersity, {0.0, 0.9, false, false, ""});
+    d.density_kgpm3 = g->number("density_kgpm3", d.density_kgpm3, Range::open(0.0, 1e6, "kg/m^3"));
+    d.mass_model = parse_mass_model(g->choice("mass_model", "disc", {"disc", "sphere"}));
+    d.inertia_factor = g->number("inertia_factor", d.inertia_factor, Range::open_closed(0.0, 1.0));
+    g->finish();
+  }
+  res["grains"] = {{"count", d.grain_count}, {"mean_diameter_m", d.mean_diameter_m},
+                   {"polydispersity", d.polydispersity}, {"density_kgpm3", d.density_kgpm3},
+                   {"mass_model", to_string(d.mass_model)}, {"inertia_factor", d.inertia_factor}};
+  if (auto b = root.optional_object("box")) {
+    d.width_m = b->number("width_m", d.width_m, Range::open(0.0, 1e3, "m"));
+    b->finish();
+  }
+  if (d.width_m < 4.0 * d.mean_diameter_m * (1.0 + d.polydispersity)) {
+    throw ConfigError("box.width_m", "box.width_m = " + std::to_string(d.width_m) +
+                                         ": must be at least 4 grain diameters");
+  }
+  res["box"] = {{"width_m", d.width_m}};
+  if (auto s = root.optional_object("settle")) d.settle = read_settle(*s, d.settle);
+  res["settle"] = to_json(d.settle);
+  if (auto im = root.optional_object("import")) {
+    job.import_path = resolve_path(im->require_string("path"), dir);
+    job.import_options.format =
+        parse_import_format(im->choice("format", "auto", {"auto", "lammps_dump", "lammps_data", "table"}));
+    im->finish();
+    job.import_options.mass_model = d.mass_model;
+    job.import_options.density_kgpm3 = d.density_kgpm3;
+    job.import_options.inertia_factor = d.inertia_factor;
+    job.import_options.gravity_mps2 = d.gravity_mps2;
+    res["import"] = {{"path", job.import_path}};
+  }
+  if (auto rg = root.optional_object("regravitate")) {
+    RelaxSpec rs;
+    const Json* g = rg->raw("gravity");
+    if (g == nullptr) rg->fail("gravity", "required (preset name or m/s^2)");
+    rs.gravity_mps2 = read_gravity(*g, rg->path_of("gravity"));
+    rs.settle = relax_defaults();
+    if (auto s = rg->optional_object("relax")) rs.settle = read_settle(*s, rs.settle);
+    rg->finish();
+    job.regravitate = rs;
+    res["regravitate"] = {{"gravity_mps2", rs.gravity_mps2}, {"relax", to_json(rs.settle)}};
+  }
+  read_time(root, d.dt_s, d.steps_per_contact, res);
+  job.output = read_output(root, res, 10);
+  job.bed_file = root.string("bed_file", job.bed_file);
+  res["bed_file"] = job.bed_file;
+  root.finish();
+  return job;
+}
+
+namespace {
+
+void read_bed_ref(ConfigReader& root, const std::string& dir, std::string& bed_path,
+                  std::optional<double>& gravity, SettleSpec& relax, nlohmann::json& res) {
+  bed_path = resolve_path(root.require_string("bed"), dir);
+  res["bed"] = bed_path;
+  gravity = read_optional_gravity(root, res);
+  relax = relax_defaults();
+  if (auto s = root.optional_object("relax")) relax = read_settle(*s, relax);
+  res["relax"] = to_json(relax);
+}
+
+}  // namespace
+
+ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& dir) {
+  ConfigReader root(root_json, "");
+  ImpactJob job;
+  nlohmann::json& res = job.resolved;
+  job.contact = read_contact(root, res);
+  read_bed_ref(root, dir, job.bed_path, job.gravity_mps2, job.relax, res);
+  ImpactSpec& s = job.impact;
+  if (auto p = root.optional_object("projectile")) {
+    s.projectile.radius_m = p->number("radius_m", s.projectile.radius_m, Range::open(0.0, 100.0, "m"));
+    s.projectile.density_kgpm3 = p->number("density_kgpm3", s.projectile.density_kgpm3, Range::open(0.0, 1e6, "kg/m^3"));
+    s.projectile.inertia_factor = p->number("inertia_factor", s.projectile.inertia_factor, Range::open_closed(0.0, 1.0));
+    p->finish();
+  }
+  res["projectile"] = {{"radius_m", s.projectile.radius_m}, {"density_kgpm3", s.projectile.density_kgpm3},
+                       {"inertia_factor", s.projectile.inertia_factor}};
+  ConfigReader l = root.object("launch");
+  s.launch.froude = l.optional_number("froude", Range::open(0.0, 1e4));
+  s.launch.speed_mps = l.optional_number("speed_mps", Range::open(0.0, 1e4, "m/s"));
+  if (s.launch.froude.has_value() == s.launch.speed_mps.has_value()) {
+    l.fail(s.launch.froude ? "speed_mps" : "froude", "give exactly one of launch.froude and launch.speed_mps");
+  }
+  s.launch.angle_rad = deg_to_rad(l.number("angle_deg", 45.0, Range::open_closed(0.0, 90.0, "deg")));
+  s.launch.height_over_radius = l.number("height_over_radius", 0.0, Range::closed(0.0, 1e3));
+  s.launch.x_m = l.optional_number("x_m", Range::any("m"));
+  s.launch.spin_radps = l.number("spin_radps", 0.0, Range::any("rad/s"));
+  l.finish();
+  res["launch"] = {{"angle_deg", rad_to_deg(s.launch.angle_rad)},
+                   {"height_over_radius", s.launch.height_over_radius}, {"spin_radps", s.launch.spin_radps}};
+  if (s.launch.froude) res["launch"]["froude"] = *s.launch.froude;
+  if (s.launch.speed_mps) res["launch"]["speed_mps"] = *s.launch.speed_mps;
+  if (s.launch.x_m) res["launch"]["x_m"] = *s.launch.x_m;
+  ImpactOutcomeOptions& o = s.outcome;
+  if (auto r = root.optional_object("outcome")) {
+    o.kappa = r->number("kappa", o.kappa, Range::open_closed(0.0, 1.0));
+    o.rollout_travel_over_radius = r->number("rollout_travel_over_radius", o.rollout_travel_over_radius, Range::closed(0.0, 1e3));
+    o.rest_speed_scaled = r->number("rest_speed_scaled", o.rest_speed_scaled, Range::open_closed(0.0, 10.0));
+    o.rest_dwell_scaled = r->number("rest_dwell_scaled", o.rest_dwell_scaled, Range::closed(0.0, 1e3));
+    o.ricochet_min_apex_over_radius = r->number("ricochet_min_apex_over_radius", o.ricochet_min_apex_over_radius, Range::closed(0.0, 1e3));
+    o.t_max_scaled = r->number("t_max_scaled", o.t_max_scaled, Range::open_closed(0.0, 1e6));
+    r->finish();
+  }
+  res["outcome"] = {{"kappa", o.kappa}, {"rollout_travel_over_radius", o.rollout_travel_over_radius},
+                    {"rest_speed_scaled", o.rest_speed_scaled}, {"rest_dwell_scaled", o.rest_dwell_scaled},
+                    {"ricochet_min_apex_over_radius", o.ricochet_min_apex_over_radius},
+                    {"t_max_scaled", o.t_max_scaled}};
+  read_time(root, s.dt_s, s.steps_per_contact, res);
+  job.output = read_output(root, res, 10);
+  s.sample_every_steps = job.output.sample_every_steps;
+  root.finish();
+  return job;
+}
+
+IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& dir) {
+  ConfigReader root(root_json, "");
+  IntrudeJob job;
+  nlohmann::json& res = job.resolved;
+  job.contact = read_contact(root, res);
+  read_bed_ref(root, dir, job.bed_path, job.gravity_mps2, job.relax, res);
+  job.plate = root.choice("body", "plate", {"plate", "disc"}) == "plate";
+  res["body"] = job.plate ? "plate" : "disc";
+  double dt = 0.0, spc = 30.0;
+  if (job.plate) {
+    PlateSpec& p = job.plate_spec;
+    ConfigReader r = root.object("plate");
+    p.length_m = r.number("length_m", p.length_m, Range::open(0.0, 100.0, "m"));
+    p.half_thickness_m = r.number("half_thickness_m", p.half_thickness_m, Range::closed(0.0, 1.0, "m"));
+    p.beta_rad = deg_to_rad(r.number("beta_deg", 0.0, Range::closed(-90.0, 90.0, "deg")));
+    p.gamma_rad = deg_to_rad(r.number("gamma_deg", 90.0, Range::closed(-90.0, 90.0, "deg")));
+    p.speed_mps = r.number("speed_mps", p.speed_mps, Range::open(0.0, 1e3, "m/s"));
+    p.x_m = r.optional_number("x_m", Range::any("m"));
+    p.start_depth_m = r.optional_number("start_depth_m", Range::any("m"));
+    p.travel_m = r.number("travel_m", p.travel_m, Range::open(0.0, 100.0, "m"));
+    r.finish();
+    res["plate"] = {{"length_m", p.length_m}, {"half_thickness_m", p.half_thickness_m},
+                    {"beta_deg", rad_to_deg(p.beta_rad)}, {"gamma_deg", rad_to_deg(p.gamma_rad)},
+                    {"speed_mps", p.speed_mps}, {"travel_m", p.travel_m}};
+    if (p.x_m) res["plate"]["x_m"] = *p.x_m;
+    if (p.start_depth_m) res["plate"]["start_depth_m"] = *p.start_depth_m;
+  } else {
+    DiscIntrusionSpec& d = job.disc_spec;
+    ConfigReader r = root.object("disc");
+    d.radius_m = r.number("radius_m", d.radius_m, Range::open(0.0, 100.0, "m"));
+    d.gamma_rad = deg_to_rad(r.number("gamma_deg", 90.0, Range::closed(-180.0, 180.0, "deg")));
+    d.speed_mps = r.number("speed_mps", d.speed_mps, Range::open(0.0, 1e3, "m/s"));
+    d.spin_radps = r.number("spin_radps", 0.0, Range::any("rad/s"));
+    d.x_m = r.optional_number("x_m", Range::any("m"));
+    d.start_depth_m = r.optional_number("start_depth_m", Range::any("m"));
+    d.travel_m = r.number("travel_m", d.travel_m, Range::open(0.0, 100.0, "m"));
+    r.finish();
+    res["disc"] = {{"radius_m", d.radius_m}, {"gamma_deg", rad_to_deg(d.gamma_rad)}, {"speed_mps", d.speed_mps},
+                   {"spin_radps", d.spin_radps}, {"travel_m", d.travel_m}};
+    if (d.x_m) res["disc"]["x_m"] = *d.x_m;
+    if (d.start_depth_m) res["disc"]["start_depth_m"] = *d.start_depth_m;
+  }
+  if (auto f = root.optional_object("fit")) {
+    const double lo = f->require_number("depth_min_m", Range::any("m"));
+    const double hi = f->require_number("depth_max_m", Range::any("m"));
+    if (!(hi > lo)) f->fail("depth_max_m", "must be > fit.depth_min_m");
+    f->finish();
+    job.fit_depth_m = std::make_pair(lo, hi);
+    res["fit"] = {{"depth_min_m", lo}, {"depth_max_m", hi}};
+  }
+  read_time(root, dt, spc, res);
+  job.output = read_output(root, res, 100);
+  job.plate_spec.dt_s = job.disc_spec.dt_s = dt;
+  job.plate_spec.steps_per_contact = job.disc_spec.steps_per_contact = spc;
+  job.plate_spec.sample_every_steps = job.disc_spec.sample_every_steps = job.output.sample_every_steps;
+  root.finish();
+  return job;
+}
+
+}  // namespace drft::dem

@@ -1,0 +1,109 @@
+#include "drft/dem/dem_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "drft/common/atomic_file.hpp"
+#include "drft/common/units.hpp"
+
+namespace drft::dem {
+
+namespace {
+
+// Appends printf-formatted text to a string (fast enough for 1e4-grain frames).
+template <class... A>
+void put(std::string& s, const char* fmt, A... args) {
+  char buf[256];
+  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
+  if (n > 0) s.append(buf, static_cast<std::size_t>(std::min(n, static_cast<int>(sizeof buf) - 1)));
+}
+
+struct FrameAtom {
+  long id;
+  int type;
+  double x, y, r, vx, vy, w;
+};
+
+std::vector<FrameAtom> frame_atoms(const Simulation& sim) {
+  const Particles& p = sim.grains();
+  std::vector<FrameAtom> a;
+  a.reserve(p.size() + 1);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    a.push_back({static_cast<long>(i) + 1, 1, p.x_m[i], -p.z_m[i], p.radius_m[i], p.vx_mps[i], -p.vz_mps[i],
+                 -p.omega_radps[i]});
+  }
+  return a;
+}
+
+}  // namespace
+
+void write_trajectory_csv(const std::string& path, const ImpactResult& r) {
+  std::string s = "t_s,x_m,z_m,phi_rad,vx_mps,vz_mps,omega_radps,t_scaled,x_over_radius,z_over_radius,froude\n";
+  const double R = r.radius_m, ts = time_scale(r.gravity_mps2, R), vs = velocity_scale(r.gravity_mps2, R);
+  const double x0 = r.trajectory.empty() ? 0.0 : r.trajectory.front().x_m;
+  for (const auto& q : r.trajectory) {
+    const double x = q.x_m - x0;
+    put(s, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", q.t_s, x, q.z_m, q.phi_rad, q.vx_mps, q.vz_mps, q.omega_radps);
+    put(s, "%.9g,%.9g,%.9g,%.9g\n", q.t_s / ts, x / R, q.z_m / R, std::hypot(q.vx_mps, q.vz_mps) / vs);
+  }
+  write_file_atomic(path, s);
+}
+
+void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m) {
+  std::string s = "t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm,fx_per_length_npm,fz_per_length_npm,contacts\n";
+  for (const auto& q : r.samples) {
+    put(s, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", q.t_s, q.x_m, q.z_m, q.depth_m, q.fx_n, q.fz_n, q.torque_nm);
+    put(s, "%.9g,%.9g,%.4g\n", q.fx_n / length_m, q.fz_n / length_m, q.contacts);
+  }
+  write_file_atomic(path, s);
+}
+
+void FrameWriter::write(const Simulation& sim) {
+  if (!dump && !vtk) return;
+  if (written == 0) ensure_directory(dir);
+  std::vector<FrameAtom> atoms = frame_atoms(sim);
+  const Particles& p = sim.grains();
+  for (int k = 0; k < sim.disc_count(); ++k) {
+    const DiscBody& b = sim.disc(k);
+    atoms.push_back({static_cast<long>(p.size()) + 1 + k, 2, b.x_m, -b.z_m, b.radius_m, b.vx_mps, -b.vz_mps,
+                     -b.omega_radps});
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "/frame_%06d", written);
+  const BoxWalls& w = sim.walls();
+  if (dump) {
+    std::string s;
+    s.reserve(atoms.size() * 90 + 256);
+    put(s, "ITEM: TIMESTEP\n%lld\nITEM: TIME\n%.9g\nITEM: NUMBER OF ATOMS\n%zu\n",
+        static_cast<long long>(sim.steps()), sim.time_s(), atoms.size());
+    double ylo = -w.floor_z_m, yhi = ylo;
+    for (const auto& a : atoms) yhi = std::max(yhi, a.y + a.r);
+    put(s, "ITEM: BOX BOUNDS ff ff pp\n%.9g %.9g\n%.9g %.9g\n-0.5 0.5\n", w.left_x_m, w.right_x_m, ylo, yhi);
+    s += "ITEM: ATOMS id type x y z radius vx vy vz omegaz\n";
+    for (const auto& a : atoms) {
+      put(s, "%ld %d %.7g %.7g 0 %.6g %.6g %.6g 0 %.6g\n", a.id, a.type, a.x, a.y, a.r, a.vx, a.vy, a.w);
+    }
+    write_file_atomic(dir + name + ".dump", s);
+  }
+  if (vtk) {
+    std::string s;
+    s.reserve(atoms.size() * 80 + 256);
+    put(s, "# vtk DataFile Version 3.0\ndrft dem t = %.9g s\nASCII\nDATASET POLYDATA\nPOINTS %zu double\n",
+        sim.time_s(), atoms.size());
+    for (const auto& a : atoms) put(s, "%.7g %.7g 0\n", a.x, a.y);
+    put(s, "VERTICES %zu %zu\n", atoms.size(), 2 * atoms.size());
+    for (std::size_t i = 0; i < atoms.size(); ++i) put(s, "1 %zu\n", i);
+    put(s, "POINT_DATA %zu\nSCALARS radius double 1\nLOOKUP_TABLE default\n", atoms.size());
+    for (const auto& a : atoms) put(s, "%.6g\n", a.r);
+    s += "SCALARS type int 1\nLOOKUP_TABLE default\n";
+    for (const auto& a : atoms) put(s, "%d\n", a.type);
+    s += "VECTORS velocity double\n";
+    for (const auto& a : atoms) put(s, "%.6g %.6g 0\n", a.vx, a.vy);
+    write_file_atomic(dir + name + ".vtk", s);
+  }
+  ++written;
+}
+
+}  // namespace drft::dem

@@ -1,0 +1,32 @@
+// DEM output files, all written atomically (temporary name + rename):
+//   trajectory.csv   projectile path, same columns as `drft run`
+//   force_log.csv    intrusion force against depth
+//   frames/frame_NNNNNN.dump  LAMMPS text dump (OVITO), y = -z (LAMMPS 2D frame, y up)
+//   frames/frame_NNNNNN.vtk   legacy VTK POLYDATA points (ParaView), same frame
+// Frame files carry grains (type 1) and disc bodies (type 2, id N+1...).
+#pragma once
+
+#include <string>
+
+#include "drft/dem/impact.hpp"
+#include "drft/dem/intrusion.hpp"
+#include "drft/dem/simulation.hpp"
+
+namespace drft::dem {
+
+// t_s,x_m,z_m,phi_rad,vx_mps,vz_mps,omega_radps,t_scaled,x_over_radius,z_over_radius,froude
+// x is measured from the launch point, z is depth from the initial surface.
+void write_trajectory_csv(const std::string& path, const ImpactResult& r);
+
+// t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm,fx_per_length_npm,fz_per_length_npm,contacts
+void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m);
+
+struct FrameWriter {
+  std::string dir;       // frames directory (created)
+  bool dump = true;
+  bool vtk = true;
+  int written = 0;
+  void write(const Simulation& sim);
+};
+
+}  // namespace drft::dem

@@ -1,0 +1,260 @@
+// drft dem bed|impact|intrude CONFIG.json [-o DIR] [--set KEY=VALUE]...: single DEM jobs.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "drft/common/atomic_file.hpp"
+#include "drft/common/error.hpp"
+#include "drft/common/metadata.hpp"
+#include "drft/common/progress.hpp"
+#include "drft/common/units.hpp"
+#include "drft/dem/bed.hpp"
+#include "drft/dem/bed_io.hpp"
+#include "drft/dem/dem_config.hpp"
+#include "drft/dem/dem_output.hpp"
+#include "drft/dem/time_step.hpp"
+
+namespace drft::cli {
+
+namespace {
+
+using namespace drft::dem;
+
+constexpr std::size_t kProgressTicks = 1000;
+
+std::string config_dir(const JobOptions& o) { return std::filesystem::path(o.config).parent_path().string(); }
+
+// A ProgressFn drawing a Progress bar over a known bound.
+ProgressFn progress_fn(Progress& bar) {
+  return [&bar](double done, double total) {
+    if (total > 0.0) bar.update(static_cast<std::size_t>(std::min(1.0, done / total) * kProgressTicks));
+  };
+}
+
+FrameWriter frame_writer(const std::string& out, const OutputSpec& o) {
+  FrameWriter w;
+  w.dir = out + "/frames";
+  w.dump = o.frames == FrameFormat::Dump || o.frames == FrameFormat::Both;
+  w.vtk = o.frames == FrameFormat::Vtk || o.frames == FrameFormat::Both;
+  return w;
+}
+
+void warn(const JobOptions& o, const std::string& w) {
+  if (!w.empty() && !o.quiet) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
+nlohmann::json settle_json(const SettleReport& r) {
+  return {{"time_s", r.time_s},
+          {"steps", r.steps},
+          {"dt_s", r.dt_s},
+          {"converged", r.converged},
+          {"ke_per_grain_over_mgd", r.ke_per_grain_over_mgd},
+          {"max_overlap_over_diameter", r.max_overlap_over_diameter}};
+}
+
+// Re-gravitate a loaded bed when the config asks for another g.
+void maybe_regravitate(Bed& bed, const ContactLaw& law, const std::optional<double>& g, const SettleSpec& relax,
+                       const JobOptions& opts, nlohmann::json& summary) {
+  if (!g || *g == bed.gravity_mps2) return;
+  const TimeStepChoice ts = choose_time_step(law, bed.grains, 0.1, 0.0);
+  Progress bar("relax", kProgressTicks, progress_enabled(opts));
+  const SettleReport rep = regravitate_bed(bed, law, *g, relax, ts.dt_s, progress_fn(bar));
+  bar.finish();
+  summary["regravitate"] = settle_json(rep);
+  if (!rep.converged) warn(opts, "relaxation to the new gravity did not reach the kinetic-energy threshold");
+}
+
+int run_bed(const JobOptions& opts) {
+  const BedJob job = read_bed_job(load_config(opts), config_dir(opts));
+  const ContactLaw law = make_contact_law(job.contact);
+  ensure_directory(opts.out_dir);
+  nlohmann::json summary = {{"command", "dem bed"}};
+  Bed bed;
+  SettleReport rep;
+  Progress bar("settle", kProgressTicks, progress_enabled(opts));
+  if (job.import_path.empty()) {
+    bed = build_bed(job.deposit, law, &rep, progress_fn(bar));
+  } else {
+    bed = import_bed(job.import_path, job.import_options);
+    const TimeStepChoice ts = choose_time_step(law, bed.grains, 0.1, job.deposit.dt_s, job.deposit.steps_per_contact);
+    rep = settle_bed(bed, law, job.deposit.settle, ts.dt_s, progress_fn(bar));
+    normalise_surface(bed);
+  }
+  bar.finish();
+  warn(opts, rep.warning);
+  if (!rep.converged) warn(opts, "settling did not reach the kinetic-energy threshold within settle.max_time_s");
+  summary["settle"] = settle_json(rep);
+  if (rep.max_overlap_over_diameter > 0.01) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "largest overlap is %.2g %% of the mean grain diameter (> 1 %%): the bed is too soft; raise "
+                  "contact.youngs_modulus_pa (see docs/dem.md, \"Stiffness and the unit-thickness convention\")",
+                  100.0 * rep.max_overlap_over_diameter);
+    warn(opts, buf);
+  }
+  if (job.regravitate) {
+    Progress rbar("relax", kProgressTicks, progress_enabled(opts));
+    const SettleReport rr = regravitate_bed(bed, law, job.regravitate->gravity_mps2, job.regravitate->settle,
+                                            rep.dt_s, progress_fn(rbar));
+    rbar.finish();
+    summary["regravitate"] = settle_json(rr);
+  }
+  bed.info["contact"] = to_json(job.contact);
+  const std::string bed_path = opts.out_dir + "/" + job.bed_file;
+  save_bed(bed, bed_path);
+  const double d_mean = 2.0 * bed.grains.mean_radius();
+  const double phi = packing_fraction(bed, 3.0 * d_mean);
+  summary["bed"] = {{"file", bed_path},
+                    {"grains", bed.grains.size()},
+                    {"width_m", bed.walls.width_m()},
+                    {"depth_m", bed.walls.floor_z_m - bed.surface_z_m},
+                    {"mean_diameter_m", d_mean},
+                    {"gravity_mps2", bed.gravity_mps2},
+                    {"packing_fraction", phi},
+                    {"contacts", bed.contacts.pairs.size()},
+                    {"wall_contacts", bed.contacts.walls.size()}};
+  summary["config"] = job.resolved;
+  summary["metadata"] = run_metadata();
+  if (job.output.frames != FrameFormat::None) {
+    FrameWriter fw = frame_writer(opts.out_dir, job.output);
+    fw.write(make_simulation(bed, law, rep.dt_s));
+  }
+  write_file_atomic(opts.out_dir + "/summary.json", summary.dump(2) + "\n");
+  if (!opts.quiet) {
+    std::printf("bed: %zu grains, %.4g m wide, %.4g m deep, packing fraction %.4f, settled in %.3g s (%lld steps)\n",
+                bed.grains.size(), bed.walls.width_m(), bed.walls.floor_z_m, phi, rep.time_s,
+                static_cast<long long>(rep.steps));
+    std::printf("  wrote %s and %s/summary.json\n", bed_path.c_str(), opts.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+int run_impact_cmd(const JobOptions& opts) {
+  const ImpactJob job = read_impact_job(load_config(opts), config_dir(opts));
+  const ContactLaw law = make_contact_law(job.contact);
+  Bed bed = load_bed(job.bed_path);
+  ensure_directory(opts.out_dir);
+  nlohmann::json summary = {{"command", "dem impact"}};
+  maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
+  FrameWriter fw = frame_writer(opts.out_dir, job.output);
+  ImpactCallbacks cb;
+  if (job.output.frame_every_s > 0.0 && job.output.frames != FrameFormat::None) {
+    cb.frame = [&fw](const Simulation& s) { fw.write(s); };
+    cb.frame_every_s = job.output.frame_every_s;
+  }
+  Progress bar("impact", kProgressTicks, progress_enabled(opts));
+  cb.progress = progress_fn(bar);
+  const ImpactResult r = run_impact(bed, law, job.impact, cb);
+  bar.finish();
+  warn(opts, r.dt_warning);
+  write_trajectory_csv(opts.out_dir + "/trajectory.csv", r);
+  const double R = r.radius_m, ts = time_scale(r.gravity_mps2, R);
+  const double particle_steps = static_cast<double>(r.steps) * static_cast<double>(bed.grains.size());
+  summary["outcome"] = to_string(r.outcome);
+  summary["reason"] = r.reason;
+  summary["inputs"] = {{"froude", r.froude}, {"speed_mps", r.speed_mps}, {"angle_deg", rad_to_deg(r.angle_rad)},
+                       {"gravity_mps2", r.gravity_mps2}, {"radius_m", R}, {"mass_kg", r.mass_kg}};
+  summary["max_depth_m"] = r.max_depth_m;
+  summary["max_depth_over_radius"] = r.max_depth_m / R;
+  summary["final_depth_over_radius"] = r.final_depth_m / R;
+  summary["x_at_max_depth_m"] = r.x_at_max_depth_m;
+  summary["first_contact_s"] = r.first_contact_s;
+  summary["end_time_s"] = r.end_time_s;
+  summary["end_time_scaled"] = r.end_time_s / ts;
+  summary["time_step"] = {{"dt_s", r.dt_s}, {"contact_time_s", r.contact_time_s},
+                          {"steps_per_contact", r.contact_time_s / r.dt_s}};
+  summary["stats"] = {{"steps", r.steps}, {"grains", bed.grains.size()}, {"wall_seconds", r.wall_seconds},
+                      {"particle_steps_per_s", r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0},
+                      {"frames", fw.written}};
+  summary["config"] = job.resolved;
+  summary["metadata"] = run_metadata();
+  write_file_atomic(opts.out_dir + "/summary.json", summary.dump(2) + "\n");
+  if (!opts.quiet) {
+    std::printf("%s (%s): Fr %.4g, %.4g deg, g %.4g m/s^2 (v0 %.4g m/s): max depth %.3f R, end t %.4g s, "
+                "%lld steps on %zu grains, %.3g s wall (%.3g M particle-steps/s)\n",
+                to_string(r.outcome).c_str(), r.reason.c_str(), r.froude, rad_to_deg(r.angle_rad), r.gravity_mps2,
+                r.speed_mps, r.max_depth_m / R, r.end_time_s, static_cast<long long>(r.steps), bed.grains.size(),
+                r.wall_seconds, r.wall_seconds > 0 ? particle_steps / r.wall_seconds * 1e-6 : 0.0);
+    std::printf("  wrote %s/summary.json, %s/trajectory.csv", opts.out_dir.c_str(), opts.out_dir.c_str());
+    if (fw.written > 0) std::printf(", %d frames in %s", fw.written, fw.dir.c_str());
+    std::printf("\n");
+  }
+  return kExitOk;
+}
+
+int run_intrude(const JobOptions& opts) {
+  const IntrudeJob job = read_intrude_job(load_config(opts), config_dir(opts));
+  const ContactLaw law = make_contact_law(job.contact);
+  Bed bed = load_bed(job.bed_path);
+  ensure_directory(opts.out_dir);
+  nlohmann::json summary = {{"command", "dem intrude"}};
+  maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
+  FrameWriter fw = frame_writer(opts.out_dir, job.output);
+  IntrusionCallbacks cb;
+  if (job.output.frame_every_s > 0.0 && job.output.frames != FrameFormat::None) {
+    cb.frame = [&fw](const Simulation& s) { fw.write(s); };
+    cb.frame_every_s = job.output.frame_every_s;
+  }
+  Progress bar("intrude", kProgressTicks, progress_enabled(opts));
+  cb.progress = progress_fn(bar);
+  const IntrusionResult r = job.plate ? run_plate_intrusion(bed, law, job.plate_spec, cb)
+                                      : run_disc_intrusion(bed, law, job.disc_spec, cb);
+  bar.finish();
+  warn(opts, r.dt_warning);
+  const double length = job.plate ? job.plate_spec.length_m : 1.0;
+  write_force_log_csv(opts.out_dir + "/force_log.csv", r, length);
+  summary["body"] = job.plate ? "plate" : "disc";
+  summary["samples"] = r.samples.size();
+  summary["time_step"] = {{"dt_s", r.dt_s}, {"contact_time_s", r.contact_time_s}};
+  summary["stats"] = {{"steps", r.steps}, {"grains", bed.grains.size()}, {"wall_seconds", r.wall_seconds}};
+  if (job.fit_depth_m) {
+    const ForceSlope f = fit_force_slope(r, length, job.fit_depth_m->first, job.fit_depth_m->second);
+    summary["fit"] = {{"dfx_per_length_ddepth_npm2", f.dfx_per_length_ddepth},
+                      {"dfz_per_length_ddepth_npm2", f.dfz_per_length_ddepth},
+                      {"samples", f.samples}};
+  }
+  summary["config"] = job.resolved;
+  summary["metadata"] = run_metadata();
+  write_file_atomic(opts.out_dir + "/summary.json", summary.dump(2) + "\n");
+  if (!opts.quiet) {
+    const auto& last = r.samples.back();
+    std::printf("intrude (%s): %zu samples, final depth %.4g m, force (%.4g, %.4g) N, %lld steps, %.3g s wall\n",
+                job.plate ? "plate" : "disc", r.samples.size(), last.depth_m, last.fx_n, last.fz_n,
+                static_cast<long long>(r.steps), r.wall_seconds);
+    std::printf("  wrote %s/summary.json and %s/force_log.csv\n", opts.out_dir.c_str(), opts.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+void add_job(CLI::App& parent, const char* name, const char* help, const char* footer,
+             int (*body)(const JobOptions&), int& exit_code) {
+  auto opts = std::make_shared<JobOptions>();
+  CLI::App* cmd = parent.add_subcommand(name, help);
+  cmd->footer(footer);
+  add_job_options(*cmd, *opts, std::string("out/dem_") + name);
+  cmd->callback([opts, body, &exit_code]() { exit_code = guarded([&] { return body(*opts); }); });
+}
+
+}  // namespace
+
+void add_dem_command(CLI::App& app, int& exit_code) {
+  CLI::App* dem = app.add_subcommand("dem", "2D DEM jobs: build a bed, impact it, or drive an intruder through it");
+  dem->require_subcommand(1);
+  add_job(*dem, "bed", "Deposit (or import) and settle a bed: bed file + summary.json",
+          "Example:\n  drft dem bed data/configs/dem_bed.json -o out/bed\n"
+          "Exit status: 0 success, 2 bad usage or config, 3 runtime failure.",
+          &run_bed, exit_code);
+  add_job(*dem, "impact", "Launch the projectile into a bed: trajectory.csv + summary.json (+ frames)",
+          "Example:\n  drft dem impact data/configs/dem_impact.json -o out/impact --set launch.froude=5\n"
+          "Exit status: 0 success (any outcome), 2 bad usage or config, 3 runtime failure.",
+          &run_impact_cmd, exit_code);
+  add_job(*dem, "intrude", "Drive a plate or disc through a bed: force_log.csv + summary.json",
+          "Example:\n  drft dem intrude data/configs/dem_intrude.json -o out/intrude\n"
+          "Exit status: 0 success, 2 bad usage or config, 3 runtime failure.",
+          &run_intrude, exit_code);
+}
+
+}  // namespace drft::cli
