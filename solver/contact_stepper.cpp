@@ -7,7 +7,7 @@ namespace drft::detail {
 
 int DiscOde::rhs(double /*t*/, const double* y, double* ydot) {
   ++rhs_count;
-  const ScaledState s = ScaledState::from(y);
+  const ScaledState s = from_ode(y);
   const Resultant f = model_.resultant(s);
   ydot[0] = s.vx;
   ydot[1] = s.vz;
@@ -19,7 +19,7 @@ int DiscOde::rhs(double /*t*/, const double* y, double* ydot) {
 }
 
 void DiscOde::roots(double /*t*/, const double* y, double* g) {
-  contact_event_values(ScaledState::from(y), rest_, g);
+  contact_event_values(from_ode(y), rest_, g);
 }
 
 namespace {
@@ -36,8 +36,10 @@ class CvodeStepper : public ContactStepper {
   CvodeStepper(DiscOde& ode, const SolverOptions& opt)
       : ode_(ode), cvode_(ode, kStateSize, kContactEventCount, options(opt)) {}
 
+  void begin_impact() override { cvode_.restart_step_budget(); }
+
   void start(double t0, const ScaledState& s) override {
-    const auto y = s.to_array();
+    const auto y = to_ode(s);
     cvode_.reset(t0, y.data());
     cvode_.set_root_directions(event_directions());
   }
@@ -47,7 +49,7 @@ class CvodeStepper : public ContactStepper {
     double y[kStateSize];
     const AdvanceResult a = cvode_.advance(tout, y);
     r.t = a.t;
-    r.state = ScaledState::from(y);
+    r.state = from_ode(y);
     if (a.status == AdvanceStatus::Failure) {
       r.status = StepStatus::Failure;
       r.message = a.message;
@@ -79,6 +81,7 @@ class CvodeStepper : public ContactStepper {
     c.atol = o.atol_scaled;
     c.max_steps = o.max_steps;
     c.max_step = o.max_step_scaled;
+    c.initial_step = o.initial_step_scaled;
     return c;
   }
   DiscOde& ode_;
@@ -90,9 +93,11 @@ class Rk4Stepper : public ContactStepper {
  public:
   Rk4Stepper(DiscOde& ode, const SolverOptions& opt) : ode_(ode), dt_(opt.dt_scaled) {}
 
+  void begin_impact() override {}
+
   void start(double t0, const ScaledState& s) override {
     t_ = t0;
-    y_ = s.to_array();
+    y_ = to_ode(s);
     just_fired_ = -1;
     ++counts_.reinits;
   }
@@ -126,7 +131,7 @@ class Rk4Stepper : public ContactStepper {
         r.fired[first] = g1[first] > g0[first] ? 1 : -1;
         just_fired_ = first;
         r.t = t_;
-        r.state = ScaledState::from(y_.data());
+        r.state = from_ode(y_.data());
         return r;
       }
       t_ += h;
@@ -135,7 +140,7 @@ class Rk4Stepper : public ContactStepper {
       std::copy(g1, g1 + kContactEventCount, g0);
     }
     r.t = t_;
-    r.state = ScaledState::from(y_.data());
+    r.state = from_ode(y_.data());
     return r;
   }
 

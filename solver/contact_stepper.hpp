@@ -2,6 +2,7 @@
 // behind one interface so the impact logic and the events are shared.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +13,13 @@
 #include "drft/solver/impact.hpp"
 
 namespace drft::detail {
+
+// ODE variables: the scaled state with the lowest-point DEPTH z + 1 in place of the centre
+// depth z, so that relative tolerances act on the depth itself (which starts at 0 at entry).
+inline std::array<double, kStateSize> to_ode(const ScaledState& s) {
+  return {s.x, s.z + 1.0, s.phi, s.vx, s.vz, s.omega};
+}
+inline ScaledState from_ode(const double* y) { return {y[0], y[1] - 1.0, y[2], y[3], y[4], y[5]}; }
 
 // The scaled equations of motion (physics.md §2.4) as an ODE with the contact events.
 class DiscOde : public OdeSystem {
@@ -44,6 +52,7 @@ struct StepperCounts {
 class ContactStepper {
  public:
   virtual ~ContactStepper() = default;
+  virtual void begin_impact() = 0;                          // a new impact: restart the step budget
   virtual void start(double t0, const ScaledState& s) = 0;  // begin a contact phase (re-initialise)
   virtual StepReport advance(double tout) = 0;             // toward tout; stops at events
   virtual StepperCounts counts() const = 0;                 // cumulative since construction

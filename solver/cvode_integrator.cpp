@@ -47,6 +47,7 @@ struct CvodeIntegrator::Impl {
   CvodeOptions opt;
   bool initialised = false;
   CvodeStats totals;         // counters of finished segments (before the last reset)
+  long budget_base = 0;      // total steps when the step budget was restarted
   std::exception_ptr error;  // exception thrown inside a callback
 
   static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
@@ -123,6 +124,7 @@ void CvodeIntegrator::reset(double t0, const double* y0) {
     if (m.n_roots > 0) check(CVodeRootInit(mem, m.n_roots, &Impl::root_cb), "CVodeRootInit");
     check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
     if (m.opt.max_step > 0) check(CVodeSetMaxStep(mem, m.opt.max_step), "CVodeSetMaxStep");
+    if (m.opt.initial_step > 0) check(CVodeSetInitStep(mem, m.opt.initial_step), "CVodeSetInitStep");
     if (m.opt.bdf) {
       m.A.reset(check_ptr(SUNDenseMatrix(m.n, m.n, m.ctx.get()), "SUNDenseMatrix"));
       m.LS.reset(check_ptr(SUNLinSol_Dense(m.y.get(), m.A.get(), m.ctx.get()), "SUNLinSol_Dense"));
@@ -154,7 +156,7 @@ void CvodeIntegrator::set_root_directions(const std::vector<int>& directions) {
 AdvanceResult CvodeIntegrator::advance(double tout, double* y) {
   Impl& m = *impl_;
   AdvanceResult r;
-  const long used = m.totals.steps + m.current().steps;
+  const long used = m.totals.steps + m.current().steps - m.budget_base;
   const long left = m.opt.max_steps - used;
   if (left <= 0) {
     r.status = AdvanceStatus::Failure;
@@ -191,6 +193,8 @@ void CvodeIntegrator::interpolate(double t, double* y) const {
   for (int i = 0; i < impl_->n; ++i) y[i] = vv[i];
   N_VDestroy(v);
 }
+
+void CvodeIntegrator::restart_step_budget() { impl_->budget_base = impl_->totals.steps + impl_->current().steps; }
 
 CvodeStats CvodeIntegrator::stats() const {
   CvodeStats s = impl_->totals;

@@ -58,11 +58,11 @@ inline ElementLoad element_load(const ScaledMedium& med, double v_reg, double nx
   const double vn = vx * nx + vz * nz;
   const double w = leading_weight(vn, v_reg);
   if (w == 0.0) return {0, 0, 0, 0};
-  const double speed = std::hypot(vx, vz);
+  const double speed = std::sqrt(vx * vx + vz * vz);
   const double ramp = speed_ramp(speed, v_reg);
   ElementLoad out{0, 0, 0, 0};
   if (ramp > 0 && depth > 0) {
-    const LiAngles a = li_angles(nx, nz, vx, vz);
+    const LiAngles a = li_angles(nx, nz, vx, vz, speed);
     const AlphaPair al = med.alpha.eval_unit(a.c2b, a.s2b, a.cg, a.sg);
     const double k = w * ramp * med.alpha_scale * depth * len;
     out.fx = -a.s * al.x * k;
@@ -100,7 +100,8 @@ void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weig
 
 DrftForceModel::DrftForceModel(ScaledMedium medium, ForceModelOptions options)
     : med_(std::move(medium)), opt_(options) {
-  gauss_legendre(std::max(1, opt_.order), gl_nodes_, gl_weights_);
+  main_rule_ = make_rule(opt_.order);
+  transition_rule_ = make_rule(opt_.transition_order);
 }
 
 Resultant DrftForceModel::resultant(const ScaledState& s) const {
@@ -114,7 +115,7 @@ Resultant DrftForceModel::arc(const ScaledState& s) const {
   const Arc submerged{kPi / 2 - half, kPi / 2 + half};
 
   // Leading pieces around the centre-velocity direction psi_v (v.n = |v_c| cos(psi - psi_v)).
-  const double vc = std::hypot(s.vx, s.vz);
+  const double vc = std::sqrt(s.vx * s.vx + s.vz * s.vz);
   const double v_reg = opt_.v_reg;
   Arc pieces[3];
   int n_pieces = 0;
@@ -133,28 +134,52 @@ Resultant DrftForceModel::arc(const ScaledState& s) const {
   }
 
   Resultant r;
-  const std::size_t order = gl_nodes_.size();
   for (int p = 0; p < n_pieces; ++p) {
     Arc parts[3];
     const int n_parts = intersect(submerged, pieces[p], parts);
-    for (int q = 0; q < n_parts; ++q) {
-      const double mid = 0.5 * (parts[q].lo + parts[q].hi);
-      const double hw = 0.5 * (parts[q].hi - parts[q].lo);
-      for (std::size_t i = 0; i < order; ++i) {
-        const double psi = mid + hw * gl_nodes_[i];
-        const double c = std::cos(psi), sn = std::sin(psi);
-        const double depth = s.z + sn;
-        if (depth <= 0) continue;
-        const double vx = s.vx - s.omega * sn, vz = s.vz + s.omega * c;
-        const ElementLoad e = element_load(med_, v_reg, c, sn, vx, vz, depth, hw * gl_weights_[i]);
-        const double fx = e.fx + e.ix, fz = e.fz + e.iz;
-        r.fx += fx;
-        r.fz += fz;
-        r.torque += c * fz - sn * fx;
-      }
+    const Rule& rule = p == 0 ? main_rule_ : transition_rule_;  // pieces 1, 2: thin transitions
+    for (int q = 0; q < n_parts; ++q) integrate_arc(s, parts[q].lo, parts[q].hi, rule, r);
+  }
+  return r;
+}
+
+DrftForceModel::Rule DrftForceModel::make_rule(int order) {
+  std::vector<double> nodes, weights;
+  gauss_legendre(std::max(1, order), nodes, weights);
+  Rule r;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (std::fabs(nodes[i]) < 1e-15) {
+      r.w_centre = weights[i];
+    } else if (nodes[i] > 0) {
+      r.x.push_back(nodes[i]);
+      r.w.push_back(weights[i]);
     }
   }
   return r;
+}
+
+void DrftForceModel::integrate_arc(const ScaledState& s, double lo, double hi, const Rule& rule,
+                                   Resultant& r) const {
+  const double mid = 0.5 * (lo + hi), hw = 0.5 * (hi - lo);
+  const double cm = std::cos(mid), sm = std::sin(mid);
+  auto node = [&](double c, double sn, double weight) {
+    const double depth = s.z + sn;
+    if (depth <= 0) return;
+    const double vx = s.vx - s.omega * sn, vz = s.vz + s.omega * c;
+    const ElementLoad e = element_load(med_, opt_.v_reg, c, sn, vx, vz, depth, hw * weight);
+    const double fx = e.fx + e.ix, fz = e.fz + e.iz;
+    r.fx += fx;
+    r.fz += fz;
+    r.torque += c * fz - sn * fx;
+  };
+  if (rule.w_centre > 0) node(cm, sm, rule.w_centre);
+  for (std::size_t i = 0; i < rule.x.size(); ++i) {
+    // psi = mid +- hw x_i by angle addition: one sincos per symmetric pair.
+    const double off = hw * rule.x[i];
+    const double co = std::cos(off), so = std::sin(off);
+    node(cm * co - sm * so, sm * co + cm * so, rule.w[i]);
+    node(cm * co + sm * so, sm * co - cm * so, rule.w[i]);
+  }
 }
 
 Resultant DrftForceModel::polygon(const ScaledState& s) const {
@@ -172,7 +197,7 @@ Resultant DrftForceModel::polygon(const ScaledState& s) const {
       const double cx = ax + f * (bx - ax), cz = az + f * (bz - az);
       if (da <= 0) { ax = cx; az = cz; da = 0.0; } else { bx = cx; bz = cz; db = 0.0; }
     }
-    const double len = std::hypot(bx - ax, bz - az);
+    const double len = std::sqrt((bx - ax) * (bx - ax) + (bz - az) * (bz - az));
     if (len <= 0 || da + db <= 0) continue;
     const double nx = std::cos(pm), nz = std::sin(pm);
     const double mx = 0.5 * (ax + bx), mz = 0.5 * (az + bz);

@@ -92,6 +92,7 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
   const ImpactSpec& spec = m.setup;
   const double t_max = spec.solver.t_max_scaled;
   const detail::StepperCounts c0 = m.stepper->counts();
+  m.stepper->begin_impact();
 
   Run run{spec, {}, 0.0};
   ImpactResult& res = run.result;

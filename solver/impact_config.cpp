@@ -36,6 +36,7 @@ ForceModelOptions read_integration(ConfigReader& r, SolverMethod method) {
   f.mode = r.choice("mode", default_mode, {"arc", "polygon"}) == "arc" ? IntegrationMode::Arc
                                                                       : IntegrationMode::Polygon;
   f.order = static_cast<int>(r.integer("order", f.order, 1, 100));
+  f.transition_order = static_cast<int>(r.integer("transition_order", f.transition_order, 1, 100));
   f.segments = static_cast<int>(r.integer("segments", f.segments, 3, 100000));
   f.v_reg = r.number("v_reg_scaled", f.v_reg, Range::closed(0.0, 1.0));
   r.finish();
@@ -53,6 +54,7 @@ SolverOptions read_solver_options(ConfigReader& r) {
   s.t_max_scaled = r.number("t_max_scaled", s.t_max_scaled, Range::open_closed(0.0, 1e6));
   s.dt_scaled = r.number("dt_scaled", s.dt_scaled, Range::open_closed(0.0, 1.0));
   s.max_step_scaled = r.number("max_step_scaled", s.max_step_scaled, Range::open_closed(0.0, 1e6));
+  s.initial_step_scaled = r.number("initial_step_scaled", s.initial_step_scaled, Range::open_closed(0.0, 1.0));
   if (auto integ = r.optional_object("integration")) {
     s.integration = read_integration(*integ, s.method);
   } else {
@@ -143,9 +145,11 @@ Json solver_options_to_json(const SolverOptions& s) {
           {"t_max_scaled", s.t_max_scaled},
           {"dt_scaled", s.dt_scaled},
           {"max_step_scaled", s.max_step_scaled},
+          {"initial_step_scaled", s.initial_step_scaled},
           {"integration",
            {{"mode", s.integration.mode == IntegrationMode::Arc ? "arc" : "polygon"},
             {"order", s.integration.order},
+            {"transition_order", s.integration.transition_order},
             {"segments", s.integration.segments},
             {"v_reg_scaled", s.integration.v_reg}}}};
 }

@@ -32,27 +32,6 @@ std::string FourierCoefficients::name(char letter, int m, int n) {
   return std::string(1, letter) + std::to_string(m) + std::to_string(n);
 }
 
-LiAngles li_angles(double nx, double nz, double vx, double vz) {
-  // Mirror so the motion is toward +x' (physics.md §1.2). For v_x == 0 use the
-  // normal's side; the generic fit is symmetric there, so either choice agrees.
-  double s = vx > 0 ? 1.0 : (vx < 0 ? -1.0 : (nx < 0 ? -1.0 : 1.0));
-  const double speed = std::hypot(vx, vz);
-  LiAngles a;
-  a.s = s;
-  // gamma = atan2(-v'_z, v'_x) with v' = (s vx, -vz): cos gamma = |vx|/|v|, sin gamma = vz/|v|.
-  if (speed > 0) {
-    a.cg = std::fabs(vx) / speed;
-    a.sg = vz / speed;
-  } else {
-    a.cg = 1.0;
-    a.sg = 0.0;
-  }
-  // beta = atan2(n'_x, -n'_z), n' = (s nx, -nz): cos beta = nz, sin beta = s nx (then doubled).
-  a.c2b = nz * nz - nx * nx;
-  a.s2b = 2.0 * s * nx * nz;
-  return a;
-}
-
 double li_beta(const LiAngles& a) {
   // 2 beta in (-pi, pi]  ->  beta in (-pi/2, pi/2]
   return 0.5 * std::atan2(a.s2b, a.c2b);
@@ -115,6 +94,7 @@ AlphaModel AlphaModel::fourier(double zeta0_kgpm3, const FourierCoefficients& c)
   m.kind_ = AlphaKind::Fourier;
   m.zeta0_ = zeta0_kgpm3;
   m.coef_ = c;
+  m.compile_polynomial();
   return m;
 }
 
@@ -126,29 +106,29 @@ AlphaModel AlphaModel::table(std::shared_ptr<const AlphaTable> t) {
   return m;
 }
 
-AlphaPair AlphaModel::eval_unit(double c2b, double s2b, double cg, double sg) const {
-  if (kind_ == AlphaKind::Table) {
-    return table_->eval(0.5 * std::atan2(s2b, c2b), std::atan2(sg, cg));
-  }
-  // Phases 2 m beta + n gamma for m in {-1, 0, 1}, n in {0, 1}.
-  double cs[6], sn[6];
-  cs[FourierCoefficients::index(-1, 0)] = c2b;
-  sn[FourierCoefficients::index(-1, 0)] = -s2b;
-  cs[FourierCoefficients::index(0, 0)] = 1.0;
-  sn[FourierCoefficients::index(0, 0)] = 0.0;
-  cs[FourierCoefficients::index(1, 0)] = c2b;
-  sn[FourierCoefficients::index(1, 0)] = s2b;
-  for (int m = -1; m <= 1; ++m) {
-    const int i0 = FourierCoefficients::index(m, 0), i1 = FourierCoefficients::index(m, 1);
-    cs[i1] = cs[i0] * cg - sn[i0] * sg;  // cos(2 m beta + gamma)
-    sn[i1] = sn[i0] * cg + cs[i0] * sg;  // sin(2 m beta + gamma)
-  }
-  double az = 0, ax = 0;
-  for (int i = 0; i < 6; ++i) {
-    az += coef_.A[i] * cs[i] + coef_.B[i] * sn[i];
-    ax += coef_.C[i] * cs[i] + coef_.D[i] * sn[i];
-  }
-  return {zeta0_ * ax, zeta0_ * az};
+AlphaPair AlphaModel::eval_table_unit(double c2b, double s2b, double cg, double sg) const {
+  return table_->eval(0.5 * std::atan2(s2b, c2b), std::atan2(sg, cg));
+}
+
+// With C_m = cos 2m beta, S_m = sin 2m beta, each sum_m [p_m C_m + q_m S_m] equals
+// p_0 + (p_-1 + p_1) cos 2beta + (q_1 - q_-1) sin 2beta; cos(2m beta + gamma) and
+// sin(2m beta + gamma) expand by angle addition into the cos gamma and sin gamma parts.
+void AlphaModel::compile_polynomial() {
+  using F = FourierCoefficients;
+  auto fold = [](const std::array<double, 6>& p, const std::array<double, 6>& q, int n, double sign_q,
+                 double* out) {
+    out[0] = p[F::index(0, n)];
+    out[1] = p[F::index(-1, n)] + p[F::index(1, n)];
+    out[2] = sign_q * (q[F::index(1, n)] - q[F::index(-1, n)]);
+  };
+  auto compile = [&](const std::array<double, 6>& cosc, const std::array<double, 6>& sinc, double* k) {
+    fold(cosc, sinc, 0, 1.0, k);      // n = 0:   p = cos coeffs, q = sin coeffs
+    fold(cosc, sinc, 1, 1.0, k + 3);  // cos gamma part: same
+    fold(sinc, cosc, 1, -1.0, k + 6); // sin gamma part: p = sin coeffs, q = -cos coeffs
+    for (int i = 0; i < 9; ++i) k[i] *= zeta0_;
+  };
+  compile(coef_.A, coef_.B, poly_z_.data());
+  compile(coef_.C, coef_.D, poly_x_.data());
 }
 
 AlphaPair AlphaModel::eval(double beta, double gamma) const {

@@ -24,6 +24,7 @@ struct CvodeOptions {
   double atol = 1e-8;
   long max_steps = 50000;   // total internal steps before failure
   double max_step = 0.0;    // 0 = unlimited
+  double initial_step = 0.0;  // first step after each reset; 0 = CVODE's own estimate
 };
 
 struct CvodeStats {
@@ -55,6 +56,8 @@ class CvodeIntegrator {
   AdvanceResult advance(double tout, double* y);
   // Dense output inside the last step: y(t).
   void interpolate(double t, double* y) const;
+  // Start counting toward options.max_steps from now (e.g. at the start of each impact).
+  void restart_step_budget();
   // Counters summed over every reset since construction.
   CvodeStats stats() const;
 

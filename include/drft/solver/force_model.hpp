@@ -22,7 +22,8 @@ enum class IntegrationMode { Arc, Polygon };
 
 struct ForceModelOptions {
   IntegrationMode mode = IntegrationMode::Arc;
-  int order = 16;        // Gauss-Legendre points per active arc piece (arc mode)
+  int order = 8;         // Gauss-Legendre points on the fully leading arc piece (arc mode)
+  int transition_order = 8;  // Gauss-Legendre points on each thin leading/trailing transition piece
   int segments = 20;     // polygon sides (polygon mode; 20 reproduces the seed paper)
   double v_reg = 5e-3;   // smoothing speed / sqrt(gR) for the leading switch and the ramp; 0 = sharp
 };
@@ -53,7 +54,15 @@ class DrftForceModel {
   Resultant polygon(const ScaledState& s) const;
   ScaledMedium med_;
   ForceModelOptions opt_;
-  std::vector<double> gl_nodes_, gl_weights_;  // on [-1, 1]
+  // Gauss-Legendre rule stored as its symmetric pairs (+-x_i, w_i) plus an optional centre node.
+  struct Rule {
+    std::vector<double> x, w;  // x_i > 0
+    double w_centre = 0;       // weight of the node at 0 (odd orders)
+  };
+  static Rule make_rule(int order);
+  // Integrate the traction over [lo, hi] with the rule, accumulating into r.
+  void integrate_arc(const ScaledState& s, double lo, double hi, const Rule& rule, Resultant& r) const;
+  Rule main_rule_, transition_rule_;
 };
 
 // Gauss-Legendre nodes and weights on [-1, 1] (GSL), order n >= 1.

@@ -26,6 +26,9 @@ struct SolverOptions {
   double t_max_scaled = 100.0;  // T_max / sqrt(R/g) (D13)
   double dt_scaled = 3.49e-4;   // fixed_rk4 step / sqrt(R/g) (1e-5 s on Earth at R = 8.08 mm)
   double max_step_scaled = 0.25;  // largest adaptive step, so no event is stepped over
+  // First adaptive step of each contact phase. CVODE's own estimate sees zero force at
+  // entry and can take a first step deep into the bed (docs/physics.md, "Integration").
+  double initial_step_scaled = 1e-4;
   ForceModelOptions integration;
 };
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,9 +77,22 @@ class AlphaModel {
   // Same, from the double angle of beta and the unit direction of gamma:
   // c2b = cos 2beta, s2b = sin 2beta, cg = cos gamma (>= 0), sg = sin gamma. No trig calls
   // for the Fourier model (hot path of the force model).
-  AlphaPair eval_unit(double c2b, double s2b, double cg, double sg) const;
+  AlphaPair eval_unit(double c2b, double s2b, double cg, double sg) const {
+    if (kind_ == AlphaKind::Table) return eval_table_unit(c2b, s2b, cg, sg);
+    // alpha = k0 + k1 c2b + k2 s2b + cg (k3 + k4 c2b + k5 s2b) + sg (k6 + k7 c2b + k8 s2b)
+    const double* kz = poly_z_.data();
+    const double* kx = poly_x_.data();
+    const double z = kz[0] + kz[1] * c2b + kz[2] * s2b + cg * (kz[3] + kz[4] * c2b + kz[5] * s2b) +
+                     sg * (kz[6] + kz[7] * c2b + kz[8] * s2b);
+    const double x = kx[0] + kx[1] * c2b + kx[2] * s2b + cg * (kx[3] + kx[4] * c2b + kx[5] * s2b) +
+                     sg * (kx[6] + kx[7] * c2b + kx[8] * s2b);
+    return {x, z};
+  }
 
  private:
+  AlphaPair eval_table_unit(double c2b, double s2b, double cg, double sg) const;
+  void compile_polynomial();
+  std::array<double, 9> poly_z_{}, poly_x_{};  // zeta0 folded in
   AlphaKind kind_ = AlphaKind::Fourier;
   double zeta0_ = 0.0;
   FourierCoefficients coef_;
@@ -93,7 +107,29 @@ struct LiAngles {
   double c2b, s2b;  // cos 2beta, sin 2beta
   double cg, sg;    // cos gamma, sin gamma
 };
-LiAngles li_angles(double nx, double nz, double vx, double vz);
+// `speed` = |v| (passed in because the caller usually has it).
+inline LiAngles li_angles(double nx, double nz, double vx, double vz, double speed) {
+  // Mirror so the motion is toward +x' (physics.md §1.2). For v_x == 0 use the
+  // normal's side; the generic fit is symmetric there, so either choice agrees.
+  const double s = vx > 0 ? 1.0 : (vx < 0 ? -1.0 : (nx < 0 ? -1.0 : 1.0));
+  LiAngles a;
+  a.s = s;
+  // gamma = atan2(-v'_z, v'_x), v' = (s vx, -vz): cos gamma = |vx|/|v|, sin gamma = vz/|v|.
+  if (speed > 0) {
+    a.cg = (vx < 0 ? -vx : vx) / speed;
+    a.sg = vz / speed;
+  } else {
+    a.cg = 1.0;
+    a.sg = 0.0;
+  }
+  // beta = atan2(n'_x, -n'_z), n' = (s nx, -nz): cos beta = nz, sin beta = s nx; doubled.
+  a.c2b = nz * nz - nx * nx;
+  a.s2b = 2.0 * s * nx * nz;
+  return a;
+}
+inline LiAngles li_angles(double nx, double nz, double vx, double vz) {
+  return li_angles(nx, nz, vx, vz, std::sqrt(vx * vx + vz * vz));
+}
 // beta and gamma in radians, each in [-pi/2, pi/2] (beta in (-pi/2, pi/2]).
 double li_beta(const LiAngles& a);
 double li_gamma(const LiAngles& a);
