@@ -1,0 +1,53 @@
+// The cells of a behaviour map and their order. Cell index =
+// (gravity * n_angle + angle) * n_froude + froude: gravity-major, then angle, then Fr,
+// which is the row order of map.csv.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "drft/solver/map_spec.hpp"
+
+namespace drft {
+
+using CellIndex = std::uint64_t;
+
+// One case of the map: where it is and what to solve.
+struct MapCase {
+  CellIndex cell = 0;
+  std::size_t gravity_index = 0;
+  std::size_t angle_index = 0;
+  std::size_t froude_index = 0;
+  double gravity_mps2 = 0;
+  double froude = 0;
+  double angle_deg = 0;
+};
+
+class MapGrid {
+ public:
+  explicit MapGrid(const MapSpec& spec);
+  MapGrid(std::vector<double> gravities, std::vector<double> froude, std::vector<double> angle_deg);
+
+  std::size_t n_gravity() const { return gravities_.size(); }
+  std::size_t n_angle() const { return angle_.size(); }
+  std::size_t n_froude() const { return froude_.size(); }
+  std::size_t cells_per_gravity() const { return n_angle() * n_froude(); }
+  CellIndex size() const { return static_cast<CellIndex>(n_gravity()) * cells_per_gravity(); }
+
+  CellIndex index(std::size_t g, std::size_t angle, std::size_t fr) const {
+    return (static_cast<CellIndex>(g) * n_angle() + angle) * n_froude() + fr;
+  }
+  MapCase at(CellIndex cell) const;
+
+  const std::vector<double>& gravities() const { return gravities_; }
+  const std::vector<double>& froude() const { return froude_; }
+  const std::vector<double>& angle_deg() const { return angle_; }
+
+ private:
+  std::vector<double> gravities_;
+  std::vector<double> froude_;
+  std::vector<double> angle_;
+};
+
+}  // namespace drft

@@ -1,0 +1,56 @@
+// One row of a behaviour map: what a case gave, how it is written to map.csv and
+// to the resume checkpoint.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <limits>
+#include <string>
+
+#include "drft/solver/impact.hpp"
+#include "drft/solver/map_grid.hpp"
+
+namespace drft {
+
+// ok: solved and classified; inferred: adaptive refinement filled it from equal corners;
+// unresolved: T_max reached (a physical limit); failed: the solve threw or the integrator failed.
+enum class RowStatus : std::uint8_t { Ok, Inferred, Unresolved, Failed };
+std::string to_string(RowStatus s);  // "ok", "inferred", "unresolved", "failed"
+
+struct MapRow {
+  Outcome outcome = Outcome::Unresolved;
+  RowStatus status = RowStatus::Failed;
+  double max_depth_over_radius = std::numeric_limits<double>::quiet_NaN();
+  double end_time_scaled = std::numeric_limits<double>::quiet_NaN();
+  long steps = -1;       // integrator steps (-1: not solved)
+  std::string reason;    // for unresolved / failed
+  double wall_seconds = 0;  // time spent solving (not written to map.csv)
+};
+
+// Compact per-cell outcome kept for every cell (statistics, pictures, refinement).
+enum class CellCode : std::uint8_t { Ricochet = 0, RollOut = 1, FullStop = 2, Unresolved = 3, Failed = 4, Unknown = 255 };
+inline constexpr int kCellCodeCount = 5;
+CellCode cell_code(const MapRow& row);
+std::string cell_code_name(CellCode c);  // "ricochet", "roll_out", "full_stop", "unresolved", "failed"
+
+// The row of a solved impact (failures of the integrator become status failed).
+MapRow row_from_result(const ImpactResult& r);
+// The row of a case whose evaluation threw.
+MapRow failed_row(const std::string& reason);
+// A cell that adaptive refinement filled from its corners.
+MapRow inferred_row(Outcome outcome);
+Outcome outcome_of(CellCode c);
+
+// map.csv: gravity_mps2,froude,angle_deg,speed_mps,outcome,max_depth_over_radius,end_time_scaled,steps,status
+const char* map_csv_header();
+// status column: "ok", "inferred", "unresolved: <reason>", "failed: <reason>" (commas, quotes and
+// line breaks in the reason are replaced so the field never needs quoting).
+std::string status_field(const MapRow& row);
+void write_csv_row(std::ostream& out, const MapCase& c, double radius_m, const MapRow& row);
+
+// Checkpoint line: exact (round-trip) values, one line per finished case, '\n'-terminated.
+std::string checkpoint_line(CellIndex cell, const MapRow& row);
+// False for a malformed or truncated line.
+bool parse_checkpoint_line(const std::string& line, CellIndex& cell, MapRow& row);
+
+}  // namespace drft

@@ -1,0 +1,71 @@
+#include "drft/solver/map_output.hpp"
+
+#include "drft/common/metadata.hpp"
+
+namespace drft {
+
+MapCsvWriter::MapCsvWriter(const std::string& path, double radius_m) : file_(path), radius_m_(radius_m) {
+  file_.stream() << map_csv_header() << '\n';
+}
+
+namespace {
+
+nlohmann::json grid_json(const MapSpec& spec, const MapGrid& grid) {
+  nlohmann::json g = {
+      {"froude", {{"min", spec.froude.min}, {"max", spec.froude.max}, {"count", spec.froude.count}}},
+      {"angle_deg", {{"min", spec.angle_deg.min}, {"max", spec.angle_deg.max}, {"count", spec.angle_deg.count}}},
+      {"gravities_mps2", spec.gravities_mps2},
+      {"gravity_labels", spec.gravity_labels},
+      {"cells_per_gravity", grid.cells_per_gravity()},
+      {"cells", grid.size()},
+      {"row_order", "gravity, then angle, then froude (froude varies fastest)"},
+      {"refine", {{"mode", to_string(spec.refine.mode)}, {"coarse_step", spec.refine.coarse_step}}}};
+  if (spec.speed_reference_gravity_mps2 > 0) {
+    g["speed_mps"] = {{"min", spec.speed_mps.min},
+                      {"max", spec.speed_mps.max},
+                      {"count", spec.speed_mps.count},
+                      {"reference_gravity_mps2", spec.speed_reference_gravity_mps2}};
+  }
+  return g;
+}
+
+nlohmann::json counts_json(const MapGrid& grid, const MapResult& r) {
+  const double cells = static_cast<double>(grid.size());
+  return {{"cells", grid.size()},
+          {"impacts_solved", r.impacts()},
+          {"impacts_solved_this_run", r.solved_this_run},
+          {"impacts_from_checkpoint", r.from_checkpoint},
+          {"solved_fraction", cells > 0 ? static_cast<double>(r.impacts()) / cells : 0.0},
+          {"inferred", r.inferred},
+          {"failed", r.failed},
+          {"unresolved", r.unresolved},
+          {"refinement_levels", r.levels}};
+}
+
+nlohmann::json timings_json(const MapResult& r, const MapRunInfo& info) {
+  const double workers = static_cast<double>(info.threads * info.ranks);
+  const double n = static_cast<double>(r.solved_this_run);
+  return {{"wall_seconds", r.wall_seconds},
+          {"solve_seconds_sum", r.solve_seconds},
+          {"threads_per_rank", info.threads},
+          {"ranks", info.ranks},
+          {"impacts_per_second", r.wall_seconds > 0 ? n / r.wall_seconds : 0.0},
+          {"impacts_per_second_per_worker", r.wall_seconds > 0 ? n / r.wall_seconds / workers : 0.0},
+          {"mean_solve_ms", n > 0 ? 1e3 * r.solve_seconds / n : 0.0},
+          {"resumed", info.resumed}};
+}
+
+}  // namespace
+
+nlohmann::json map_summary_json(const MapSpec& spec, const MapGrid& grid, const MapResult& result,
+                                const MapStats& stats, const MapRunInfo& info) {
+  nlohmann::json j = map_stats_to_json(stats, spec.gravity_labels);
+  j["grid"] = grid_json(spec, grid);
+  j["counts"] = counts_json(grid, result);
+  j["timings"] = timings_json(result, info);
+  j["config"] = map_spec_to_json(spec);
+  j["metadata"] = run_metadata();
+  return j;
+}
+
+}  // namespace drft

@@ -1,0 +1,194 @@
+// drft map CONFIG.json [-o DIR] [--threads N] [--resume] [--force] [--set KEY=VALUE]...
+// Behaviour maps: map.csv, map.json, map.png, map.svg (docs/maps.md).
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "drft/common/atomic_file.hpp"
+#include "drft/common/config_reader.hpp"
+#include "drft/common/error.hpp"
+#include "drft/common/progress.hpp"
+#include "drft/solver/map_builder.hpp"
+#include "drft/solver/map_checkpoint.hpp"
+#include "drft/solver/map_evaluator.hpp"
+#include "drft/solver/map_output.hpp"
+#include "drft/solver/map_spec.hpp"
+#include "drft/solver/map_stats.hpp"
+#include "map_mpi.hpp"
+#include "map_render.hpp"
+
+namespace drft::cli {
+
+namespace {
+
+struct MapCliOptions {
+  JobOptions job;
+  std::size_t threads = 0;  // 0: hardware concurrency
+  bool resume = false;
+  bool force = false;
+  bool pictures = true;
+};
+
+std::string out_path(const MapCliOptions& o, const char* name) {
+  return (std::filesystem::path(o.job.out_dir) / name).string();
+}
+
+// Temporary files a killed run left behind (only this command's own names).
+void remove_stale_temporaries(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("map.", 0) == 0 && name.find(".tmp-") != std::string::npos) std::filesystem::remove(e.path(), ec);
+  }
+}
+
+std::string panel_title(const MapSpec& spec, std::size_t g) {
+  std::string label = spec.gravity_labels[g];
+  if (!label.empty()) label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[0])));
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s%sg = %.4g m/s^2", label.c_str(), label.empty() ? "" : "   ",
+                spec.gravities_mps2[g]);
+  return buf;
+}
+
+std::string heading(const MapSpec& spec, const MapGrid& grid, const MapStats& stats) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "DRFT behaviour map (medium %s): %zu angles x %zu Fr per gravity%s",
+                spec.base.medium.name.c_str(), grid.n_angle(), grid.n_froude(),
+                grid.n_gravity() > 1 ? ", cross-gravity agreement " : "");
+  std::string h = buf;
+  if (grid.n_gravity() > 1) {
+    std::snprintf(buf, sizeof buf, "%.2f %%", 100.0 * stats.agreement_all);
+    h += buf;
+  }
+  return h;
+}
+
+void print_summary(const MapSpec& spec, const MapGrid& grid, const MapResult& r, const MapStats& stats,
+                   const MapCliOptions& o) {
+  std::printf("map: %llu cells (%zu angles x %zu Fr x %zu gravities), %s: %llu impacts solved (%.1f %% of cells",
+              static_cast<unsigned long long>(grid.size()), grid.n_angle(), grid.n_froude(), grid.n_gravity(),
+              to_string(spec.refine.mode).c_str(), static_cast<unsigned long long>(r.impacts()),
+              100.0 * static_cast<double>(r.impacts()) / static_cast<double>(grid.size()));
+  if (r.from_checkpoint > 0) std::printf(", %llu from the checkpoint", static_cast<unsigned long long>(r.from_checkpoint));
+  std::printf(") in %.2f s\n", r.wall_seconds);
+  for (std::size_t g = 0; g < stats.gravities.size(); ++g) {
+    const GravityStats& s = stats.gravities[g];
+    std::printf("  %-28s ricochet %5.1f %%  roll-out %5.1f %%  full-stop %5.1f %%  roll-out/ricochet %.3f\n",
+                panel_title(spec, g).c_str(), 100 * s.fractions[0], 100 * s.fractions[1], 100 * s.fractions[2],
+                s.roll_out_to_ricochet);
+  }
+  if (grid.n_gravity() > 1) std::printf("  cross-gravity agreement: %.4f %% of cells\n", 100.0 * stats.agreement_all);
+  if (r.failed + r.unresolved > 0) {
+    std::printf("  %llu failed and %llu unresolved cases (status column of map.csv)\n",
+                static_cast<unsigned long long>(r.failed), static_cast<unsigned long long>(r.unresolved));
+  }
+  std::printf("  wrote %s/map.csv, map.json%s\n", o.job.out_dir.c_str(), o.pictures ? ", map.png, map.svg" : "");
+}
+
+// Progress lines: one for a full map, one per refinement level for an adaptive map.
+struct ProgressSink {
+  bool enabled = false;
+  std::unique_ptr<Progress> bar;
+  void start(const std::string& label, std::size_t n) {
+    if (bar) bar->finish();
+    bar = std::make_unique<Progress>(label, n, enabled);
+  }
+  void advance() {
+    if (bar) bar->advance();
+  }
+};
+
+int run_map(const MapCliOptions& o, const MpiSession& mpi) {
+  const bool writer = mpi.rank() == 0;
+  const nlohmann::json root = load_config(o.job);
+  const std::string config_dir = std::filesystem::path(o.job.config).parent_path().string();
+  const MapSpec spec = read_map_config(root, config_dir, o.force);
+  const MapGrid grid(spec);
+  const std::size_t threads = o.threads > 0 ? o.threads : default_thread_count();
+
+  if (writer) {
+    ensure_directory(o.job.out_dir);
+    remove_stale_temporaries(o.job.out_dir);
+  }
+  const std::string fingerprint = map_fingerprint(map_spec_to_json(spec, false).dump());
+  const std::string checkpoint_path = out_path(o, "map.checkpoint");
+  RowStore resumed;
+  if (o.resume) resumed = read_checkpoint(checkpoint_path, fingerprint, grid.size());
+
+  std::unique_ptr<CheckpointWriter> checkpoint;
+  std::unique_ptr<MapCsvWriter> csv;
+  if (writer) {
+    checkpoint = std::make_unique<CheckpointWriter>(checkpoint_path, fingerprint, o.resume ? &resumed : nullptr);
+    csv = std::make_unique<MapCsvWriter>(out_path(o, "map.csv"), spec.base.projectile.radius_m);
+  }
+  ProgressSink progress;
+  progress.enabled = writer && progress_enabled(o.job);
+
+  const EvaluatorFactory factory = with_debug_hooks(impact_evaluator_factory(spec), spec.debug);
+  std::unique_ptr<CaseRunner> runner =
+      make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads), mpi);
+
+  MapSinks sinks;
+  if (writer) {
+    sinks.csv_row = [&](const MapCase& c, const MapRow& r) { csv->row(c, r); };
+    sinks.finished = [&](const MapCase& c, const MapRow& r) {
+      checkpoint->append(c.cell, r);
+      progress.advance();
+    };
+  }
+  sinks.batch_started = [&](const std::string& label, std::size_t n) { progress.start(label, n); };
+
+  MapBuildOptions build;
+  build.refine = spec.refine;
+  build.resumed = o.resume ? &resumed : nullptr;
+  const MapResult result = build_map(grid, build, *runner, sinks);
+  if (progress.bar) progress.bar->finish();
+  const MapStats stats = compute_map_stats(grid, result.codes);
+  if (!writer) return kExitOk;
+
+  csv->commit();
+  MapRunInfo info{threads, static_cast<std::size_t>(mpi.size()), o.resume};
+  write_file_atomic(out_path(o, "map.json"), map_summary_json(spec, grid, result, stats, info).dump(2) + "\n");
+  if (o.pictures) {
+    MapPicture pic{&grid, &result.codes, {}, heading(spec, grid, stats)};
+    for (std::size_t g = 0; g < grid.n_gravity(); ++g) pic.panel_titles.push_back(panel_title(spec, g));
+    write_map_png(out_path(o, "map.png"), pic);
+    write_map_svg(out_path(o, "map.svg"), pic);
+  }
+  checkpoint->remove();
+  if (!o.job.quiet) print_summary(spec, grid, result, stats, o);
+  return kExitOk;
+}
+
+int run_map_guarded(const MapCliOptions& o) {
+  MpiSession mpi;
+  const int code = guarded([&] { return run_map(o, mpi); });
+  if (code != kExitOk && mpi.active()) mpi.abort(code);
+  return code;
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<MapCliOptions>();
+  CLI::App* cmd = app.add_subcommand("map", "Behaviour map over Fr x angle x gravities: map.csv, map.json, map.png, map.svg");
+  cmd->footer(
+      "Examples:\n  drft map data/configs/paper_map.json -o out/paper_map\n"
+      "  drft map data/configs/paper_map.json --set map.refine.mode=adaptive --threads 2\n"
+      "  mpirun -np 4 drft map data/configs/paper_map.json -o out/paper_map\n"
+      "Exit status: 0 map written (failed cases are reported in map.csv / map.json), 2 bad usage or config, "
+      "3 runtime failure.");
+  add_job_options(*cmd, opts->job, "out/map");
+  cmd->add_option("--threads", opts->threads, "Worker threads per process (default: hardware concurrency)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_flag("--resume", opts->resume, "Continue from DIR/map.checkpoint left by an interrupted run");
+  cmd->add_flag("--force", opts->force, "Allow maps of more than 1e7 cells");
+  cmd->add_flag("!--no-pictures", opts->pictures, "Skip map.png and map.svg");
+  cmd->callback([opts, &exit_code]() { exit_code = run_map_guarded(*opts); });
+}
+
+}  // namespace drft::cli

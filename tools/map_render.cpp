@@ -1,0 +1,239 @@
+#include "map_render.hpp"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "drft/common/atomic_file.hpp"
+#include "drft/common/error.hpp"
+#include "drft/common/units.hpp"
+
+namespace drft::cli {
+namespace {
+
+constexpr double kPanelW = 440, kPanelH = 400;            // plot area [px]
+constexpr double kLeft = 78, kRight = 26, kTop = 70, kBottom = 110;
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+
+// Axis mapping: grid point k of n is the centre of the k-th of n equal bands.
+struct AxisMap {
+  double lo, step;  // value at the band edge, band width in value units
+  std::size_t n;
+  double frac(double v) const { return (v - lo) / (step * static_cast<double>(n)); }
+};
+AxisMap axis_map(const std::vector<double>& v) {
+  const double step = v.size() > 1 ? (v.back() - v.front()) / static_cast<double>(v.size() - 1) : 1.0;
+  return {v.front() - 0.5 * step, step, v.size()};
+}
+
+double nice_step(double span) {
+  const double raw = span / 5.0;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10 * p;
+}
+
+void text(cairo_t* cr, const std::string& s, double x, double y, double size, double align_x, double align_y,
+          bool vertical = false) {
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_save(cr);
+  cairo_translate(cr, x, y);
+  if (vertical) cairo_rotate(cr, -kPi / 2);
+  cairo_move_to(cr, -e.x_advance * align_x, e.height * align_y);
+  cairo_show_text(cr, s.c_str());
+  cairo_restore(cr);
+}
+
+std::string tick_label(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", std::fabs(v) < 1e-12 ? 0.0 : v);
+  return buf;
+}
+
+Surface raster(const MapGrid& grid, const std::vector<CellCode>& codes, std::size_t g) {
+  const int nf = static_cast<int>(grid.n_froude()), na = static_cast<int>(grid.n_angle());
+  Surface img(cairo_image_surface_create(CAIRO_FORMAT_RGB24, nf, na));
+  cairo_surface_flush(img.get());
+  unsigned char* data = cairo_image_surface_get_data(img.get());
+  const int stride = cairo_image_surface_get_stride(img.get());
+  for (int j = 0; j < na; ++j) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(na - 1 - j) * stride);
+    for (int i = 0; i < nf; ++i) {
+      double r, gg, b;
+      outcome_colour(codes[grid.index(g, static_cast<std::size_t>(j), static_cast<std::size_t>(i))], r, gg, b);
+      row[i] = (static_cast<std::uint32_t>(std::lround(r * 255)) << 16) |
+               (static_cast<std::uint32_t>(std::lround(gg * 255)) << 8) |
+               static_cast<std::uint32_t>(std::lround(b * 255));
+    }
+  }
+  cairo_surface_mark_dirty(img.get());
+  return img;
+}
+
+void draw_ticks_x(cairo_t* cr, const PlotRect& p, const std::vector<double>& v) {
+  const AxisMap m = axis_map(v);
+  const double step = nice_step(std::max(v.back() - v.front(), 1e-9));
+  for (double t = std::ceil(v.front() / step) * step; t <= v.back() + 1e-9 * step; t += step) {
+    const double x = p.x + m.frac(t) * p.w;
+    cairo_move_to(cr, x, p.y + p.h);
+    cairo_line_to(cr, x, p.y + p.h + 6);
+    cairo_stroke(cr);
+    text(cr, tick_label(t), x, p.y + p.h + 10, 13, 0.5, 1.0);
+  }
+}
+
+void draw_ticks_y(cairo_t* cr, const PlotRect& p, const std::vector<double>& v) {
+  const AxisMap m = axis_map(v);
+  const double step = nice_step(std::max(v.back() - v.front(), 1e-9));
+  for (double t = std::ceil(v.front() / step) * step; t <= v.back() + 1e-9 * step; t += step) {
+    const double y = p.y + p.h - m.frac(t) * p.h;
+    cairo_move_to(cr, p.x - 6, y);
+    cairo_line_to(cr, p.x, y);
+    cairo_stroke(cr);
+    text(cr, tick_label(t), p.x - 9, y, 13, 1.0, 0.5);
+  }
+}
+
+void draw_panel(cairo_t* cr, const PlotRect& p, const MapPicture& pic, std::size_t g) {
+  const MapGrid& grid = *pic.grid;
+  Surface img = raster(grid, *pic.codes, g);
+  cairo_save(cr);
+  cairo_rectangle(cr, p.x, p.y, p.w, p.h);
+  cairo_clip(cr);
+  cairo_translate(cr, p.x, p.y);
+  cairo_scale(cr, p.w / static_cast<double>(grid.n_froude()), p.h / static_cast<double>(grid.n_angle()));
+  cairo_set_source_surface(cr, img.get(), 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr);
+  cairo_restore(cr);
+
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1.2);
+  cairo_rectangle(cr, p.x, p.y, p.w, p.h);
+  cairo_stroke(cr);
+  draw_ticks_x(cr, p, grid.froude());
+  draw_ticks_y(cr, p, grid.angle_deg());
+  text(cr, "Froude number Fr = v / sqrt(g R)  [-]", p.x + p.w / 2, p.y + p.h + 34, 14, 0.5, 1.0);
+  text(cr, "launch angle  [deg]", p.x - 50, p.y + p.h / 2, 14, 0.5, 0.0, true);
+  if (g < pic.panel_titles.size()) text(cr, pic.panel_titles[g], p.x + p.w / 2, p.y - 12, 16, 0.5, 0.0);
+}
+
+void draw_legend(cairo_t* cr, const PictureLayout& layout) {
+  const std::pair<CellCode, const char*> items[] = {{CellCode::FullStop, "full-stop"},
+                                                    {CellCode::RollOut, "roll-out"},
+                                                    {CellCode::Ricochet, "ricochet"},
+                                                    {CellCode::Failed, "unresolved / failed"}};
+  double x = kLeft;
+  const double y = layout.height - 34;
+  for (const auto& it : items) {
+    double r, g, b;
+    outcome_colour(it.first, r, g, b);
+    cairo_set_source_rgb(cr, r, g, b);
+    cairo_rectangle(cr, x, y, 18, 18);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+    text(cr, it.second, x + 26, y + 9, 14, 0.0, 0.5);
+    x += 60 + 9.0 * static_cast<double>(std::string(it.second).size());
+  }
+}
+
+void draw(cairo_t* cr, const MapPicture& pic, const PictureLayout& layout) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  text(cr, pic.heading, layout.width / 2.0, 22, 17, 0.5, 0.5);
+  for (std::size_t g = 0; g < layout.panels.size(); ++g) draw_panel(cr, layout.panels[g], pic, g);
+  draw_legend(cr, layout);
+}
+
+cairo_status_t write_to_stream(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<std::ostream*>(closure);
+  out->write(reinterpret_cast<const char*>(data), length);
+  return *out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+void check(cairo_status_t s, const std::string& path) {
+  if (s != CAIRO_STATUS_SUCCESS) throw Error(path + ": cairo: " + cairo_status_to_string(s));
+}
+
+}  // namespace
+
+PictureLayout picture_layout(std::size_t panels) {
+  PictureLayout l;
+  const std::size_t n = std::max<std::size_t>(1, panels);
+  l.width = static_cast<int>(static_cast<double>(n) * (kLeft + kPanelW + kRight));
+  l.height = static_cast<int>(kTop + kPanelH + kBottom);
+  for (std::size_t k = 0; k < n; ++k) {
+    l.panels.push_back({static_cast<double>(k) * (kLeft + kPanelW + kRight) + kLeft, kTop, kPanelW, kPanelH});
+  }
+  return l;
+}
+
+void cell_centre(const PictureLayout& layout, const MapGrid& grid, std::size_t g, std::size_t angle,
+                 std::size_t froude, double& x, double& y) {
+  const PlotRect& p = layout.panels[g];
+  x = p.x + (static_cast<double>(froude) + 0.5) * p.w / static_cast<double>(grid.n_froude());
+  y = p.y + p.h - (static_cast<double>(angle) + 0.5) * p.h / static_cast<double>(grid.n_angle());
+}
+
+void outcome_colour(CellCode c, double& r, double& g, double& b) {
+  switch (c) {
+    case CellCode::FullStop: r = 0, g = 0, b = 0; return;
+    case CellCode::RollOut: r = 1.0, g = 140.0 / 255, b = 0; return;  // #ff8c00
+    case CellCode::Ricochet: r = 1, g = 1, b = 1; return;
+    case CellCode::Unresolved:
+    case CellCode::Failed: r = 220.0 / 255, g = 20.0 / 255, b = 20.0 / 255; return;  // #dc1414
+    case CellCode::Unknown: r = g = b = 0.6; return;
+  }
+  r = g = b = 0.6;
+}
+
+void write_map_png(const std::string& path, const MapPicture& picture) {
+  const PictureLayout layout = picture_layout(picture.grid->n_gravity());
+  Surface s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, layout.width, layout.height));
+  check(cairo_surface_status(s.get()), path);
+  {
+    Context cr(cairo_create(s.get()));
+    draw(cr.get(), picture, layout);
+    check(cairo_status(cr.get()), path);
+  }
+  AtomicFile f(path);
+  check(cairo_surface_write_to_png_stream(s.get(), write_to_stream, &f.stream()), path);
+  f.commit();
+}
+
+void write_map_svg(const std::string& path, const MapPicture& picture) {
+  const PictureLayout layout = picture_layout(picture.grid->n_gravity());
+  AtomicFile f(path);
+  {
+    Surface s(cairo_svg_surface_create_for_stream(write_to_stream, &f.stream(), layout.width, layout.height));
+    check(cairo_surface_status(s.get()), path);
+    Context cr(cairo_create(s.get()));
+    draw(cr.get(), picture, layout);
+    check(cairo_status(cr.get()), path);
+    cr.reset();
+    cairo_surface_finish(s.get());
+    check(cairo_surface_status(s.get()), path);
+  }
+  f.commit();
+}
+
+}  // namespace drft::cli

@@ -1,0 +1,41 @@
+// Pictures of a behaviour map with cairo: one panel per gravity side by side, Fr on x,
+// launch angle on y; full-stop black, roll-out orange, ricochet white (the seed paper's
+// colours), unresolved or failed red; labelled axes and a legend.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "drft/solver/map_grid.hpp"
+#include "drft/solver/map_row.hpp"
+
+namespace drft::cli {
+
+struct MapPicture {
+  const MapGrid* grid = nullptr;
+  const std::vector<CellCode>* codes = nullptr;
+  std::vector<std::string> panel_titles;  // one per gravity
+  std::string heading;
+};
+
+struct PlotRect {
+  double x = 0, y = 0, w = 0, h = 0;  // plot area of one panel [px], y down
+};
+
+struct PictureLayout {
+  int width = 0, height = 0;  // [px]
+  std::vector<PlotRect> panels;
+};
+
+PictureLayout picture_layout(std::size_t panels);
+// Pixel (x, y) at the centre of a cell's rectangle.
+void cell_centre(const PictureLayout& layout, const MapGrid& grid, std::size_t g, std::size_t angle,
+                 std::size_t froude, double& x, double& y);
+// Colour of an outcome, 0..1 RGB.
+void outcome_colour(CellCode c, double& r, double& g, double& b);
+
+// Both written atomically (temporary name, then rename). Throw Error on failure.
+void write_map_png(const std::string& path, const MapPicture& picture);
+void write_map_svg(const std::string& path, const MapPicture& picture);
+
+}  // namespace drft::cli
