@@ -1,0 +1,86 @@
+// End to end: drft dem bed -> impact -> intrude on the example configs (shrunk
+// with --set), and exit status 2 with the JSON path on bad input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string err;
+};
+
+CliRun drft(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / "drft_dem_cli_stderr.txt";
+  const std::string cmd = std::string(DRFT_BINARY) + " " + args + " > /dev/null 2> " + err.string();
+  const int raw = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
+}
+
+std::string cfg(const char* name) { return std::string(DRFT_SOURCE_DIR) + "/data/configs/" + name; }
+
+std::string first_line(const fs::path& p) {
+  std::ifstream in(p);
+  std::string s;
+  std::getline(in, s);
+  return s;
+}
+
+TEST(DemCli, BedImpactIntrudeEndToEnd) {
+  const fs::path out = fs::temp_directory_path() / "drft_dem_cli";
+  fs::remove_all(out);
+  CliRun r = drft("dem bed " + cfg("dem_bed.json") + " -o " + (out / "bed").string() +
+               " --set grains.count=300 --set box.width_m=0.06 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "bed" / "bed.bed"));
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "bed" / "summary.json"));
+  EXPECT_EQ(summary["bed"]["grains"], 300);
+  EXPECT_TRUE(summary.contains("metadata"));
+  EXPECT_TRUE(summary["config"].contains("contact"));
+
+  const std::string bed = (out / "bed" / "bed.bed").string();
+  r = drft("dem impact " + cfg("dem_impact.json") + " -o " + (out / "impact").string() + " --set bed=" + bed +
+           " --set outcome.t_max_scaled=5 --set projectile.radius_m=0.005 --set output.frame_every_s=0.02 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(first_line(out / "impact" / "trajectory.csv"),
+            "t_s,x_m,z_m,phi_rad,vx_mps,vz_mps,omega_radps,t_scaled,x_over_radius,z_over_radius,froude");
+  const auto imp = nlohmann::json::parse(std::ifstream(out / "impact" / "summary.json"));
+  EXPECT_TRUE(imp["outcome"] == "ricochet" || imp["outcome"] == "roll-out" || imp["outcome"] == "full-stop" ||
+              imp["outcome"] == "unresolved");
+  EXPECT_NEAR(imp["inputs"]["froude"].get<double>(), 10.0, 1e-9);
+  EXPECT_TRUE(fs::exists(out / "impact" / "frames" / "frame_000000.dump"));
+  EXPECT_TRUE(fs::exists(out / "impact" / "frames" / "frame_000000.vtk"));
+
+  r = drft("dem intrude " + cfg("dem_intrude.json") + " -o " + (out / "intrude").string() + " --set bed=" + bed +
+           " --set plate.travel_m=0.004 --set plate.speed_mps=0.1 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(first_line(out / "intrude" / "force_log.csv").rfind("t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm", 0), 0u);
+  fs::remove_all(out);
+}
+
+TEST(DemCli, BadConfigExitsTwoNamingThePath) {
+  const CliRun r = drft("dem impact " + cfg("dem_impact.json") + " -o /tmp/drft_dem_cli_bad --set contact.restitution=1.5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("contact.restitution = 1.5"), std::string::npos) << r.err;
+}
+
+TEST(DemCli, MissingBedFileExitsTwo) {
+  const CliRun r = drft("dem impact " + cfg("dem_impact.json") + " -o /tmp/drft_dem_cli_bad --set bed=/nonexistent.bed");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/nonexistent.bed"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -1,0 +1,126 @@
+// Impacts and driven intrusions on a small settled bed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "drft/common/units.hpp"
+#include "drft/dem/bed.hpp"
+#include "drft/dem/impact.hpp"
+#include "drft/dem/intrusion.hpp"
+
+namespace drft::dem {
+namespace {
+
+constexpr double kD = 2.4e-3;  // grain diameter [m]
+
+ContactLaw law() {
+  ContactParams p;
+  p.youngs_modulus_pa = 5e9;
+  return make_contact_law(p);
+}
+
+const Bed& small_bed() {
+  static const Bed bed = [] {
+    DepositSpec s;
+    s.grain_count = 420;
+    s.mean_diameter_m = kD;
+    s.width_m = 42 * kD;
+    s.seed = 4;
+    return build_bed(s, law());
+  }();
+  return bed;
+}
+
+ImpactSpec spec(double froude, double angle_deg) {
+  ImpactSpec s;
+  s.projectile.radius_m = 3 * kD;
+  s.launch.froude = froude;
+  s.launch.angle_rad = deg_to_rad(angle_deg);
+  s.outcome.t_max_scaled = 60;
+  return s;
+}
+
+TEST(Impact, FastShallowLaunchRicochets) {
+  const ImpactResult r = run_impact(small_bed(), law(), spec(12, 20));
+  EXPECT_EQ(r.outcome, ImpactOutcome::Ricochet) << r.reason;
+  EXPECT_GT(r.max_depth_m, 0.0);
+  const auto& end = r.trajectory.back();
+  EXPECT_LT(end.vz_mps, 0.0);                              // moving up
+  EXPECT_LT(end.z_m + r.radius_m, 0.0);                    // lowest point above the initial surface
+  EXPECT_EQ(end.grain_contacts, 0);
+}
+
+TEST(Impact, SlowSteepLaunchStops) {
+  const ImpactResult r = run_impact(small_bed(), law(), spec(2, 80));
+  EXPECT_EQ(r.outcome, ImpactOutcome::FullStop) << r.reason;
+  EXPECT_EQ(r.reason, "rest");
+  EXPECT_GT(r.max_depth_m, 0.0);
+  // At rest: the speed criterion holds at the end.
+  const auto& end = r.trajectory.back();
+  const double vs = velocity_scale(9.81, r.radius_m);
+  EXPECT_LT(std::hypot(end.vx_mps, end.vz_mps) + std::fabs(end.omega_radps) * r.radius_m, 0.01 * vs);
+}
+
+TEST(Impact, LaunchStateMatchesSpec) {
+  ImpactSpec s = spec(8, 30);
+  s.outcome.t_max_scaled = 0.05;  // a few steps of free flight only
+  const ImpactResult r = run_impact(small_bed(), law(), s);
+  const double v0 = speed_from_froude(8, 9.81, 3 * kD);
+  EXPECT_NEAR(r.speed_mps, v0, 1e-12);
+  EXPECT_NEAR(r.trajectory.front().vx_mps, v0 * std::cos(deg_to_rad(30)), 1e-12);
+  EXPECT_NEAR(r.trajectory.front().z_m, -3 * kD, 1e-15);  // lowest point on the surface
+  EXPECT_EQ(r.outcome, ImpactOutcome::Unresolved);
+  EXPECT_EQ(r.reason, "t_max");
+}
+
+TEST(Impact, SameInputsGiveBitIdenticalTrajectories) {
+  ImpactSpec s = spec(6, 45);
+  s.outcome.t_max_scaled = 3;
+  const ImpactResult a = run_impact(small_bed(), law(), s);
+  const ImpactResult b = run_impact(small_bed(), law(), s);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t k = 0; k < a.trajectory.size(); ++k) {
+    ASSERT_EQ(a.trajectory[k].x_m, b.trajectory[k].x_m);
+    ASSERT_EQ(a.trajectory[k].z_m, b.trajectory[k].z_m);
+    ASSERT_EQ(a.trajectory[k].omega_radps, b.trajectory[k].omega_radps);
+  }
+}
+
+TEST(PlateIntrusion, PlateInEmptySpaceFeelsNoForce) {
+  Bed empty = small_bed();
+  PlateSpec p;
+  p.length_m = 6 * kD;
+  p.start_depth_m = -0.05;  // far above the grains
+  p.gamma_rad = deg_to_rad(-90);  // moving up, away from them
+  p.travel_m = 0.001;
+  p.speed_mps = 0.05;
+  const IntrusionResult r = run_plate_intrusion(empty, law(), p);
+  for (const auto& s : r.samples) {
+    EXPECT_EQ(s.fx_n, 0.0);
+    EXPECT_EQ(s.fz_n, 0.0);
+  }
+}
+
+TEST(PlateIntrusion, HorizontalPlatePushedDownFeelsGrowingUpwardForce) {
+  PlateSpec p;
+  p.length_m = 6 * kD;
+  p.speed_mps = 0.05;
+  p.travel_m = 6 * kD;
+  p.sample_every_steps = 50;
+  const IntrusionResult r = run_plate_intrusion(small_bed(), law(), p);
+  ASSERT_GT(r.samples.size(), 20u);
+  EXPECT_LT(r.samples.front().depth_m, 0.0);
+  EXPECT_NEAR(r.samples.back().depth_m, p.travel_m + r.samples.front().depth_m, 2 * kD);
+  double first = 0.0, second = 0.0;
+  const std::size_t n = r.samples.size();
+  for (std::size_t k = 0; k < n / 2; ++k) first += r.samples[k].fz_n;
+  for (std::size_t k = n / 2; k < n; ++k) second += r.samples[k].fz_n;
+  EXPECT_LT(second, 0.0);          // grains push the plate up (z is down)
+  EXPECT_LT(second, 1.5 * first);  // deeper -> larger resisting force
+  const ForceSlope f = fit_force_slope(r, p.length_m, 2 * kD, 10 * kD);
+  EXPECT_GT(f.samples, 5);
+  EXPECT_LT(f.dfz_per_length_ddepth, 0.0);
+}
+
+}  // namespace
+}  // namespace drft::dem
