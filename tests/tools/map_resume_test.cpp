@@ -1,0 +1,95 @@
+// A map killed with SIGKILL mid-run and finished with --resume gives the same files,
+// with no row lost or duplicated.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "map_cli_util.hpp"
+
+namespace drft {
+namespace {
+
+// Start `drft map ...` without a shell so the pid is drft's own.
+pid_t spawn_map(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::string bin = DRFT_BINARY;
+    argv.push_back(bin.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::FILE* f = std::freopen(log.c_str(), "w", stderr);
+    (void)f;
+    ::execv(bin.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+std::size_t checkpoint_rows(const std::string& path) {
+  const std::size_t n = test::count_lines(test::slurp(path));
+  return n > 0 ? n - 1 : 0;  // header line
+}
+
+TEST(MapResume, KilledRunFinishesWithResumeAndMatchesACleanRun) {
+  const std::string dir = test::scratch_dir("resume");
+  nlohmann::json config = test::small_map_config(12, 10);  // 240 cases
+  const std::string cfg = test::write_config(dir, config);
+
+  const auto clean = test::run_drft("map " + cfg + " -o " + dir + "/clean --threads 2 -q", dir);
+  ASSERT_EQ(clean.code, 0) << clean.err;
+
+  // Slow every case down (test-only hook) so the kill lands mid-map.
+  const std::string out = dir + "/killed";
+  const pid_t pid = spawn_map({"map", cfg, "-o", out, "--threads", "2", "-q", "--set", "map.debug.delay_ms=20"},
+                              dir + "/killed.log");
+  ASSERT_GT(pid, 0);
+  const std::string checkpoint = out + "/map.checkpoint";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (checkpoint_rows(checkpoint) < 40 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the map finished before it was killed";
+  const std::size_t before = checkpoint_rows(checkpoint);
+  EXPECT_GE(before, 40u);
+  EXPECT_LT(before, 240u);
+  EXPECT_FALSE(std::filesystem::exists(out + "/map.csv"));  // never a half-written result
+
+  const auto resumed = test::run_drft("map " + cfg + " -o " + out + " --threads 2 --resume", dir);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(test::slurp(out + "/map.csv"), test::slurp(dir + "/clean/map.csv"));
+  EXPECT_EQ(test::slurp(out + "/map.png"), test::slurp(dir + "/clean/map.png"));
+  const auto j = nlohmann::json::parse(test::slurp(out + "/map.json"));
+  const auto jc = nlohmann::json::parse(test::slurp(dir + "/clean/map.json"));
+  EXPECT_GE(j["counts"]["impacts_from_checkpoint"].get<std::size_t>(), before - 1);
+  EXPECT_EQ(j["counts"]["impacts_from_checkpoint"].get<std::size_t>() +
+                j["counts"]["impacts_solved_this_run"].get<std::size_t>(),
+            240u);
+  EXPECT_EQ(j["gravities"], jc["gravities"]);
+  EXPECT_FALSE(std::filesystem::exists(checkpoint));
+  for (const auto& e : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+}
+
+TEST(MapResume, ACheckpointOfAnotherMapIsRefused) {
+  const std::string dir = test::scratch_dir("resume_other");
+  const std::string cfg = test::write_config(dir, test::small_map_config(4, 3));
+  std::filesystem::create_directories(dir + "/out");
+  std::ofstream(dir + "/out/map.checkpoint") << "drft-map-checkpoint v1 0123456789abcdef\n";
+  const auto r = test::run_drft("map " + cfg + " -o " + dir + "/out --resume -q", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("checkpoint belongs to another map configuration"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace drft
