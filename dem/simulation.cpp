@@ -272,27 +272,25 @@ void Simulation::wall_forces() {
   Particles& p = grains_;
   const std::size_t n = p.size();
   const double dt = hist_dt_;
+  const double nxs[kWallCount] = {0.0, 1.0, -1.0}, nzs[kWallCount] = {-1.0, 0.0, 0.0};
+  const bool on[kWallCount] = {walls_.has_floor, walls_.has_sides, walls_.has_sides};
   for (std::size_t i = 0; i < n; ++i) {
     const double r = p.radius_m[i];
-    struct Plane { bool on; double delta; double nx, nz; int id; };
-    const Plane planes[kWallCount] = {
-        {walls_.has_floor, p.z_m[i] + r - walls_.floor_z_m, 0.0, -1.0, 0},
-        {walls_.has_sides, walls_.left_x_m - (p.x_m[i] - r), 1.0, 0.0, 1},
-        {walls_.has_sides, p.x_m[i] + r - walls_.right_x_m, -1.0, 0.0, 2}};
-    for (const Plane& pl : planes) {
-      const std::size_t h = static_cast<std::size_t>(pl.id) * n + i;
-      if (!pl.on || pl.delta <= 0.0) {
-        wall_xi_t_[h] = 0.0;
-        wall_xi_roll_[h] = 0.0;
+    const double deltas[kWallCount] = {p.z_m[i] + r - walls_.floor_z_m, walls_.left_x_m - (p.x_m[i] - r),
+                                       p.x_m[i] + r - walls_.right_x_m};
+    for (int w = 0; w < kWallCount; ++w) {
+      const std::size_t h = static_cast<std::size_t>(w) * n + i;
+      if (!on[w] || deltas[w] <= 0.0) {
+        if (wall_xi_t_[h] != 0.0) wall_xi_t_[h] = 0.0;  // avoid a store per grain per wall
+        if (wall_xi_roll_[h] != 0.0) wall_xi_roll_[h] = 0.0;
         continue;
       }
-      const PairResult c = contact(law_, pl.nx, pl.nz, pl.delta, r, p.mass_kg[i], p.vx_mps[i],
-                                   p.vz_mps[i], r * p.omega_radps[i], p.omega_radps[i], dt,
-                                   wall_xi_t_[h], wall_xi_roll_[h]);
+      const PairResult c = contact(law_, nxs[w], nzs[w], deltas[w], r, p.mass_kg[i], p.vx_mps[i], p.vz_mps[i],
+                                   r * p.omega_radps[i], p.omega_radps[i], dt, wall_xi_t_[h], wall_xi_roll_[h]);
       p.fx_n[i] += c.fx;
       p.fz_n[i] += c.fz;
-      p.torque_nm[i] += -(r - 0.5 * pl.delta) * c.ft + r * c.froll;
-      max_overlap_m_ = std::max(max_overlap_m_, pl.delta);
+      p.torque_nm[i] += -(r - 0.5 * deltas[w]) * c.ft + r * c.froll;
+      max_overlap_m_ = std::max(max_overlap_m_, deltas[w]);
     }
   }
 }

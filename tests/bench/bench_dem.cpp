@@ -149,7 +149,7 @@ std::string write_lammps_case(const Bed& bed, const ContactParams& c, const Disc
                 c.youngs_modulus_pa, c.restitution, c.poisson_ratio, c.tangential_damping_ratio, c.friction);
   std::ofstream in(dir / "in.bench");
   in << "units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
-     << "comm_modify vel yes" << (disc != nullptr ? " mode multi" : "") << "\nnewton off\n"
+     << "comm_modify vel yes\nnewton off\n"
      << "read_data bed.data\n"
      << "pair_style granular\npair_coeff * * " << law << "\n"
      << "fix floor all wall/gran granular " << law << " yplane " << -bed.walls.floor_z_m << " NULL\n"
@@ -157,7 +157,7 @@ std::string write_lammps_case(const Bed& bed, const ContactParams& c, const Disc
      << bed.walls.right_x_m << "\n"
      << "fix nve all nve/sphere\nfix 2d all enforce2d\nfix grav all gravity " << bed.gravity_mps2
      << " vector 0 -1 0\n"
-     << "neighbor " << 0.3 * p.mean_radius() << (disc != nullptr ? " multi" : " bin") << "\n"
+     << "neighbor " << 0.3 * p.mean_radius() << (disc != nullptr ? " multi\ncomm_modify mode multi" : " bin") << "\n"
      << "neigh_modify delay 0 every 1 check yes\ntimestep " << kDt << "\nthermo 1000\n";
   if (disc != nullptr) {
     in << "group proj id " << n << "\nvariable px equal x[" << n << "]\nvariable py equal y[" << n << "]\n"
