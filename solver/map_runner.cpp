@@ -1,5 +1,6 @@
 #include "drft/solver/map_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <exception>
 #include <mutex>

@@ -122,6 +122,14 @@ def evaluate(args, base, zeta0, lam, work, log):
     return row
 
 
+def compact(r):
+    f = r["features"]
+    rnd = lambda v: None if v is None else round(v, 4)
+    return [float("%.5g" % r["zeta0_kgpm3"]), float("%.5g" % r["lambda"]), r["score"],
+            rnd(f["ricochet_boundary_at_max_froude_deg"]), rnd(f["full_stop_end_at_min_angle_froude"]),
+            f["example_45deg_fr24.87"], rnd(f["roll_out_to_ricochet"])]
+
+
 def fmt(v):
     return "none" if v is None else "%.2f" % v
 
@@ -181,7 +189,9 @@ def main():
             "F4_example_45deg_fr24.87": "ricochet (seed_paper.tex L232)",
         },
         "best": best,
-        "search": log,
+        "search_columns": ["zeta0_kgpm3", "lambda", "score", "ricochet_boundary_at_max_froude_deg",
+                           "full_stop_end_at_min_angle_froude", "example_45deg_fr24.87", "roll_out_to_ricochet"],
+        "search": [compact(r) for r in log],
         "generated_by": "tools/fit_paper_medium.py" + (" --quick" if args.quick else ""),
         "generated_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
         "drft_version": run([args.drft, "--version"]).strip(),
