@@ -168,3 +168,38 @@ TEST(MapCli, PictureIsADecodablePngWithTheOutcomeColours) {
 
 }  // namespace
 }  // namespace drft
+
+namespace drft {
+namespace {
+
+// The real solver on a small grid: the adaptive map reproduces the full one from a fraction of the cases.
+TEST(MapCli, AdaptiveMapMatchesTheFullMapWithTheSolver) {
+  const std::string dir = test::scratch_dir("adaptive");
+  nlohmann::json config = test::small_map_config(41, 41);
+  config["gravity"] = {"moon"};
+  config["medium"] = std::string(DRFT_SOURCE_DIR) + "/data/media/paper_fit.json";
+  const std::string cfg = test::write_config(dir, config);
+  const auto full = run_drft("map " + cfg + " -o " + dir + "/full -q --no-pictures", dir);
+  const auto adaptive = run_drft("map " + cfg + " -o " + dir + "/adaptive -q --no-pictures "
+                                 "--set map.refine.mode=adaptive --set map.refine.coarse_step=8", dir);
+  ASSERT_EQ(full.code, 0) << full.err;
+  ASSERT_EQ(adaptive.code, 0) << adaptive.err;
+  const auto a = csv_rows(slurp(dir + "/full/map.csv")), b = csv_rows(slurp(dir + "/adaptive/map.csv"));
+  ASSERT_EQ(a.size(), 41u * 41u);
+  ASSERT_EQ(b.size(), a.size());
+  std::size_t same = 0, solved = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    same += a[k][4] == b[k][4];
+    solved += b[k][8] != "inferred";
+    if (b[k][8] == "ok") {
+      EXPECT_EQ(a[k], b[k]) << k;  // a solved cell is the same impact, whatever the mode
+    }
+  }
+  EXPECT_GE(static_cast<double>(same) / static_cast<double>(a.size()), 0.99);
+  EXPECT_LE(static_cast<double>(solved) / static_cast<double>(a.size()), 0.5);
+  const auto j = nlohmann::json::parse(slurp(dir + "/adaptive/map.json"));
+  EXPECT_EQ(j["counts"]["impacts_solved"].get<std::size_t>(), solved);
+}
+
+}  // namespace
+}  // namespace drft
