@@ -5,6 +5,7 @@
 //   build/bench/bench_solver --benchmark_filter=Accuracy  fixed_rk4 refined (segments, dt) vs adaptive error
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <vector>
 
@@ -17,6 +18,13 @@
 
 namespace {
 using namespace drft;
+
+// CPU time of this thread [s]: robust against other processes sharing the cores.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 ImpactSpec base_spec() {
   Json j = load_json_file(std::string(DRFT_SOURCE_DIR) + "/data/configs/paper_example.json");
@@ -71,9 +79,9 @@ void run_grid(benchmark::State& state, const ImpactSpec& spec) {
     unresolved = 0;
     for (int a = 0; a < 55; ++a) {
       for (int f = 0; f < 65; ++f) {
-        const auto t0 = std::chrono::steady_clock::now();
+        const double t0 = thread_cpu_seconds();
         const ImpactResult r = solver.solve(launch(spec, 3.553 + f * (24.87 - 3.553) / 64, 20 + 50.0 * a / 54));
-        wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        wall.push_back(thread_cpu_seconds() - t0);
         rhs.push_back(static_cast<double>(r.stats.rhs_evals));
         unresolved += r.outcome == Outcome::Unresolved;
       }
@@ -87,9 +95,9 @@ void run_grid(benchmark::State& state, const ImpactSpec& spec) {
   for (double w : wall) total += w;
   state.counters["median_rhs"] = median(rhs);
   state.counters["max_rhs"] = *std::max_element(rhs.begin(), rhs.end());
-  state.counters["median_ms"] = median(wall) * 1e3;
-  state.counters["max_ms"] = *std::max_element(wall.begin(), wall.end()) * 1e3;
-  state.counters["total_s"] = total;
+  state.counters["median_cpu_ms"] = median(wall) * 1e3;
+  state.counters["max_cpu_ms"] = *std::max_element(wall.begin(), wall.end()) * 1e3;
+  state.counters["total_cpu_s"] = total;
   state.counters["unresolved"] = unresolved;
 }
 
@@ -113,15 +121,15 @@ void accuracy(benchmark::State& state, const ImpactSpec& spec) {
   for (auto _ : state) {
     err = seconds = rhs = 0;
     for (std::size_t i = 0; i < kCases.size(); ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
+      const double t0 = thread_cpu_seconds();
       const ImpactResult r = solver.solve(launch(spec, kCases[i].first, kCases[i].second));
-      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      seconds += thread_cpu_seconds() - t0;
       rhs += static_cast<double>(r.stats.rhs_evals);
       err = std::max(err, std::fabs(r.max_depth_over_radius - ref_depth[i]));
     }
   }
   state.counters["max_depth_err_R"] = err;
-  state.counters["seconds_all_cases"] = seconds;
+  state.counters["cpu_s_all_cases"] = seconds;
   state.counters["rhs_all_cases"] = rhs;
 }
 
@@ -134,7 +142,7 @@ void BM_AccuracyFixedRk4(benchmark::State& state) {
                               static_cast<int>(state.range(0)), static_cast<double>(state.range(1)) * 1e-6));
 }
 BENCHMARK(BM_AccuracyFixedRk4)
-    ->ArgsProduct({{20, 80, 320, 1280}, {349, 110, 35}})
+    ->ArgsProduct({{20, 80, 320}, {349, 110, 35}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
