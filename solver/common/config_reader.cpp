@@ -219,7 +219,7 @@ void ConfigReader::finish() const {
 Json parse_json_text(const std::string& text, const std::string& origin) {
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range 406 for a number overflow (1e400)
     // e.what() is "[json.exception.parse_error.101] parse error at line L, column C: ..."
     std::string what = e.what();
     const auto pos = what.find("] ");
@@ -249,6 +249,8 @@ void apply_override(Json& root, const std::string& assignment) {
     value = Json::parse(text);
   } catch (const Json::parse_error&) {
     value = text;  // plain string, e.g. --set gravity=moon
+  } catch (const Json::out_of_range&) {  // 1e999
+    throw ConfigError(key, "--set " + assignment + ": number out of range (must be a finite number)");
   }
   Json* node = &root;
   std::string walked;
