@@ -1,0 +1,205 @@
+// Bad-input corpus (tests/data/bad_configs/cases.json): every case runs the real CLI and must
+// exit with status 2, name the JSON path (or file) and the rule on stderr, leave no file in the
+// output directory (not even a temporary) and never die from a signal.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace drft {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kCorpusDir = std::string(DRFT_SOURCE_DIR) + "/tests/data/bad_configs";
+
+struct BadCase {
+  std::string name;
+  std::vector<std::string> command;  // "dem impact" -> {"dem", "impact"}
+  std::string config;
+  std::vector<std::string> args;
+  std::vector<std::string> expect;
+};
+
+std::vector<BadCase> load_cases() {
+  std::ifstream in(kCorpusDir + "/cases.json");
+  if (!in) return {};
+  const nlohmann::json j = nlohmann::json::parse(in);
+  std::vector<BadCase> out;
+  for (const auto& c : j.at("cases")) {
+    BadCase b;
+    b.name = c.at("name").get<std::string>();
+    std::istringstream words(c.at("command").get<std::string>());
+    for (std::string w; words >> w;) b.command.push_back(w);
+    b.config = c.at("config").get<std::string>();
+    if (c.contains("args")) b.args = c.at("args").get<std::vector<std::string>>();
+    b.expect = c.at("expect").get<std::vector<std::string>>();
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Exit {
+  bool exited = false;
+  int code = -1;
+  int signal = 0;
+  bool timed_out = false;
+  std::string err;
+};
+
+// fork + exec build/drft (no shell, so a signal is seen as such), stdout/stderr to files.
+Exit run_cli(const std::vector<std::string>& args, const std::string& work_dir, int timeout_s = 300) {
+  const std::string out_log = work_dir + "/stdout.log", err_log = work_dir + "/stderr.log";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(work_dir.c_str()) != 0) ::_exit(126);
+    const int fo = ::open(out_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fe = ::open(err_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fo < 0 || fe < 0) ::_exit(126);
+    ::dup2(fo, 1);
+    ::dup2(fe, 2);
+    std::vector<std::string> copy = args;
+    std::string bin = DRFT_BINARY;
+    std::vector<char*> argv{bin.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(bin.c_str(), argv.data());
+    ::_exit(127);
+  }
+  Exit e;
+  if (pid < 0) return e;
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      e.timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  e.exited = WIFEXITED(status);
+  e.code = e.exited ? WEXITSTATUS(status) : -1;
+  e.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  e.err = slurp(err_log);
+  return e;
+}
+
+// Every regular file under `dir` (recursively), relative names.
+std::vector<std::string> files_under(const std::string& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
+    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir).string());
+  }
+  return out;
+}
+
+bool command_available(const std::vector<std::string>& command) {
+  static std::map<std::string, bool> cache;
+  const std::string key = command.front();
+  const auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  const std::string dir = std::string(DRFT_BUILD_DIR) + "/test-out/bad_input";
+  fs::create_directories(dir);
+  const Exit e = run_cli({key, "--help"}, dir, 60);
+  return cache[key] = e.exited && e.code == 0;
+}
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, ExitsTwoNamesPathAndRuleWritesNothing) {
+  const BadCase& c = GetParam();
+  if (!command_available(c.command)) GTEST_SKIP() << "drft " << c.command.front() << " is not built yet";
+  const std::string work = std::string(DRFT_BUILD_DIR) + "/test-out/bad_input/" + c.name;
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const std::string out = work + "/out";
+
+  std::vector<std::string> pre_existing;
+  if (c.name == "map_checkpoint_of_other_map") {  // a checkpoint left by another map configuration
+    fs::create_directories(out);
+    std::ofstream(out + "/map.checkpoint") << "drft-map-checkpoint v1 0123456789abcdef\n";
+    pre_existing.push_back("map.checkpoint");
+  }
+
+  std::vector<std::string> args = c.command;
+  args.push_back(kCorpusDir + "/" + c.config);
+  args.insert(args.end(), {"-o", out, "-q"});
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  const Exit e = run_cli(args, work);
+
+  ASSERT_FALSE(e.timed_out) << c.name << ": no exit within the time limit\n" << e.err;
+  ASSERT_TRUE(e.exited) << c.name << ": killed by signal " << e.signal << "\n" << e.err;
+  EXPECT_EQ(e.code, 2) << c.name << ": stderr:\n" << e.err;
+  for (const auto& s : c.expect) {
+    EXPECT_NE(e.err.find(s), std::string::npos) << c.name << ": stderr lacks \"" << s << "\":\n" << e.err;
+  }
+  EXPECT_EQ(e.err.find("internal"), std::string::npos) << e.err;
+  EXPECT_EQ(e.err.find("Sanitizer"), std::string::npos) << e.err;
+  EXPECT_EQ(e.err.find("runtime error:"), std::string::npos) << e.err;
+  // Exactly one "error:" line: the message, nothing else.
+  EXPECT_EQ(e.err.rfind("error: ", 0), 0u) << e.err;
+  EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1) << e.err;
+
+  EXPECT_EQ(files_under(out), pre_existing) << c.name << ": files left in the output directory";
+  for (const auto& f : files_under(work)) {  // nothing written next to the logs either (no core, no stray output)
+    EXPECT_TRUE(f == "stdout.log" || f == "stderr.log" || f.rfind("out/", 0) == 0) << f;
+  }
+  if (!pre_existing.empty()) {
+    EXPECT_EQ(slurp(out + "/map.checkpoint"), "drft-map-checkpoint v1 0123456789abcdef\n");
+  }
+}
+
+std::string case_name(const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; }
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(load_cases()), case_name);
+
+TEST(BadInputCorpus, ManifestCoversEveryCommandWithEnoughCases) {
+  const auto cases = load_cases();
+  ASSERT_GE(cases.size(), 30u);
+  std::set<std::string> names, commands;
+  for (const auto& c : cases) {
+    EXPECT_TRUE(names.insert(c.name).second) << "duplicate case " << c.name;
+    std::string cmd;
+    for (const auto& w : c.command) cmd += (cmd.empty() ? "" : " ") + w;
+    commands.insert(cmd);
+    EXPECT_FALSE(c.expect.empty()) << c.name;
+    if (c.name != "run_config_missing") {
+      EXPECT_TRUE(fs::is_regular_file(kCorpusDir + "/" + c.config)) << c.name << ": " << c.config;
+    }
+  }
+  for (const char* cmd : {"run", "map", "dem bed", "dem impact", "dem intrude"}) {
+    EXPECT_TRUE(commands.count(cmd)) << "no bad-input case for drft " << cmd;
+  }
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(kCorpusDir)) files += e.path().filename() != "cases.json";
+  EXPECT_GE(files, 30u);
+}
+
+}  // namespace
+}  // namespace drft
