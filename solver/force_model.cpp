@@ -106,6 +106,20 @@ DrftForceModel::DrftForceModel(ScaledMedium medium, ForceModelOptions options)
 
 Resultant DrftForceModel::resultant(const ScaledState& s) const {
   if (s.z + 1.0 <= 0.0) return {};  // not touching the surface
+  // Evaluate in the canonical frame moving toward +x and mirror back, so that the
+  // force is exactly (bitwise) mirror-symmetric: x -> -x, vx -> -vx, omega -> -omega,
+  // phi -> -phi (the polygon's vertex set is mirror-symmetric for even N).
+  if (s.vx < 0) {
+    ScaledState m = s;
+    m.x = -s.x;
+    m.vx = -s.vx;
+    m.omega = -s.omega;
+    m.phi = -s.phi;
+    Resultant r = opt_.mode == IntegrationMode::Arc ? arc(m) : polygon(m);
+    r.fx = -r.fx;
+    r.torque = -r.torque;
+    return r;
+  }
   return opt_.mode == IntegrationMode::Arc ? arc(s) : polygon(s);
 }
 

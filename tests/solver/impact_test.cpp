@@ -151,8 +151,8 @@ TEST(ImpactSymmetry, MirrorLaunchMirrorsTrajectoryWithinIntegratorTolerance) {
 }
 
 TEST(ImpactSymmetry, MirrorLaunchMirrorsTrajectoryTo1e9) {
-  GTEST_SKIP() << "known solver bug: the force model is mirror-symmetric only to round-off, and CVODE's "
-                  "step decisions amplify that to 1e-6 (arc, Fr 24.87/70 deg) and 2e-4 (polygon) in the mirrored run";
+  // The force model evaluates every state in the canonical (+x) frame, so the mirrored
+  // run is the exact image of the original (negation commutes with IEEE rounding).
   for (IntegrationMode mode : {IntegrationMode::Arc, IntegrationMode::Polygon}) {
     ImpactSpec spec = base_spec();
     spec.solver.integration.mode = mode;

@@ -22,7 +22,7 @@ enum class IntegrationMode { Arc, Polygon };
 
 struct ForceModelOptions {
   IntegrationMode mode = IntegrationMode::Arc;
-  int order = 8;         // Gauss-Legendre points on the fully leading arc piece (arc mode)
+  int order = 16;        // Gauss-Legendre points on the fully leading arc piece (arc mode; D9)
   int transition_order = 8;  // Gauss-Legendre points on each thin leading/trailing transition piece
   int segments = 20;     // polygon sides (polygon mode; 20 reproduces the seed paper)
   double v_reg = 5e-3;   // smoothing speed / sqrt(gR) for the leading switch and the ramp; 0 = sharp
