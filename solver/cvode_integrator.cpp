@@ -105,6 +105,9 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, int n_state, int n_roots, co
   check(cvode_compat::create_context(&ctx), "SUNContext_Create");
   m.ctx.reset(ctx);
   m.y.reset(check_ptr(N_VNew_Serial(n_state, ctx), "N_VNew_Serial"));
+  // Fused vector operations: CVODE's Nordsieck updates become one loop instead of a chain of
+  // N_VLinearSum calls, which dominates the cost for a 6-component state.
+  check(N_VEnableFusedOps_Serial(m.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
   N_VConst(0.0, m.y.get());
   m.mem.reset(check_ptr(CVodeCreate(options.bdf ? CV_BDF : CV_ADAMS, ctx), "CVodeCreate"));
   cvode_compat::silence_errors(m.mem.get(), ctx);
