@@ -1,0 +1,137 @@
+// End to end: `drft calibrate data/configs/calibrate_quick.json` (small bed, 3 x 3
+// grid), --resume, the medium file through the solver (`drft run` echoes the
+// loaded medium), and exit status 2 naming the JSON path for bad configs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CliRun {
+  int status;
+  std::string err;
+};
+
+CliRun drft(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / "drft_calibration_cli_stderr.txt";
+  const std::string cmd = std::string(DRFT_BINARY) + " " + args + " > /dev/null 2> " + err.string();
+  const int raw = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
+}
+
+std::string cfg(const char* name) { return std::string(DRFT_SOURCE_DIR) + "/data/configs/" + name; }
+
+json read_json(const fs::path& p) { return json::parse(std::ifstream(p)); }
+
+// The quick calibration, run once for the whole suite.
+class CalibrationCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    work_ = fs::temp_directory_path() / "drft_calibration_quick";
+    fs::remove_all(work_);
+    first_ = drft("calibrate " + cfg("calibrate_quick.json") + " --work " + work_.string() + " -o " +
+                  (work_ / "quick_medium.json").string() + " -j 2 -q");
+  }
+  static fs::path work_;
+  static CliRun first_;
+};
+fs::path CalibrationCli::work_;
+CliRun CalibrationCli::first_;
+
+TEST_F(CalibrationCli, QuickCalibrationGivesPositiveZetaWithUncertainty) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  for (const char* f : {"quick_medium.json", "medium.json", "calibration.json", "alpha_table.csv", "force_depth.png",
+                        "alpha_fit.png", "bed_main.bed"}) {
+    EXPECT_TRUE(fs::exists(work_ / f)) << f;
+  }
+  const json m = read_json(work_ / "quick_medium.json");
+  const double zeta0 = m["alpha"]["zeta0_kgpm3"];
+  const double se = m["provenance"]["zeta0_se_kgpm3"];
+  EXPECT_TRUE(std::isfinite(zeta0));
+  EXPECT_GT(zeta0, 0.0);
+  EXPECT_TRUE(std::isfinite(se));
+  EXPECT_GT(se, 0.0);
+  EXPECT_LT(se, zeta0);
+  EXPECT_EQ(m["alpha"]["model"], "fourier");
+  EXPECT_GT(m["bulk_density_kgpm3"].get<double>(), 0.0);
+  EXPECT_TRUE(m["provenance"].contains("projectile_mass_convention"));
+  EXPECT_TRUE(m["provenance"].contains("metadata"));
+  const json c = read_json(work_ / "calibration.json");
+  EXPECT_EQ(c["runs"].size(), 9u + 2u);  // 3 x 3 grid + 2 lambda runs
+  // A horizontal plate pushed down is lifted (physics.md 1.2): alpha_z(0, 90 deg) > 0.
+  EXPECT_GT(c["alpha_z_0_90_npm3"].get<double>(), 0.0);
+  for (const auto& r : c["runs"]) {
+    EXPECT_TRUE(r["fit_valid"].get<bool>()) << r["id"];
+    EXPECT_GT(r["inertial_number_max"].get<double>(), 0.0) << r["id"];
+  }
+  EXPECT_EQ(c["fourier_generic"]["residual_z_kgpm3"].size(), 9u);
+}
+
+TEST_F(CalibrationCli, ResumeReusesEveryRunAndReproducesTheMedium) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const CliRun r = drft("calibrate " + cfg("calibrate_quick.json") + " --work " + work_.string() + " -o " +
+                        (work_ / "resumed_medium.json").string() + " --resume -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json c = read_json(work_ / "calibration.json");
+  for (const auto& run : c["runs"]) EXPECT_TRUE(run["from_cache"].get<bool>()) << run["id"];
+  const json a = read_json(work_ / "quick_medium.json"), b = read_json(work_ / "resumed_medium.json");
+  EXPECT_EQ(a["alpha"], b["alpha"]);
+  EXPECT_EQ(a["lambda"], b["lambda"]);
+  EXPECT_EQ(a["bulk_density_kgpm3"], b["bulk_density_kgpm3"]);
+}
+
+TEST_F(CalibrationCli, MediumLoadsInTheSolverAndRoundTrips) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path medium = work_ / "quick_medium.json";
+  const fs::path out = work_ / "run";
+  const CliRun r = drft("run " + cfg("paper_example.json") + " -o " + out.string() + " --set medium=" +
+                        medium.string() + " --set launch.froude=5 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = read_json(out / "summary.json");
+  // Find the echoed medium (the solver's medium_to_json of what it loaded).
+  const json* echoed = nullptr;
+  if (s.contains("config") && s["config"].contains("medium")) echoed = &s["config"]["medium"];
+  else if (s.contains("medium")) echoed = &s["medium"];
+  ASSERT_NE(echoed, nullptr) << "summary.json has no medium";
+  const json file = read_json(medium);
+  EXPECT_EQ((*echoed)["alpha"], file["alpha"]);
+  EXPECT_EQ((*echoed)["lambda"], file["lambda"]);
+  EXPECT_EQ((*echoed)["bulk_density_kgpm3"], file["bulk_density_kgpm3"]);
+  EXPECT_EQ((*echoed)["provenance"], file["provenance"]);
+}
+
+TEST(CalibrationConfig, BadValuesExitTwoNamingTheJsonPath) {
+  const fs::path work = fs::temp_directory_path() / "drft_calibration_bad";
+  const std::string base = "calibrate " + cfg("calibrate_quick.json") + " --work " + work.string() + " -q ";
+  const std::pair<std::string, std::string> cases[] = {
+      {"--set plate.speed_mps=-1", "plate.speed_mps"},
+      {"--set grid.beta_deg=[0,0]", "grid.beta_deg[1]"},
+      {"--set grid.gamma_deg=[0,120]", "grid.gamma_deg[1]"},
+      {"--set bed.grains.count=0", "bed.grains.count"},
+      {"--set plate.speeed=1", "plate.speeed"},
+      {"--set checks.gravity.points_deg=[[0]]", "checks.gravity.points_deg[0]"},
+      {"--set lambda.froude=[]", "lambda.froude"},
+      {"--set plate.horizontal_skip_m=1", "plate.horizontal_skip_m"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = drft(base + c.first);
+    EXPECT_EQ(r.status, 2) << c.first << ": " << r.err;
+    EXPECT_NE(r.err.find(c.second), std::string::npos) << c.first << ": " << r.err;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,242 @@
+// Calibration fits (include/drft/dem/calibration.hpp) against synthetic data with
+// known answers: slope fit with noise, plate-run sign convention, Fourier fit
+// (exact and noisy), lambda fit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "drft/dem/calibration.hpp"
+
+namespace {
+
+using namespace drft::dem::calib;
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(CalibrationSlope, RecoversKnownSlopeFromNoisyData) {
+  // F/L = 2 + 5e4 z with white noise (sigma 20 N/m) on 200 depths in [5, 25] mm.
+  const double slope = 5e4, intercept = 2.0, sigma = 20.0;
+  int covered = 0;
+  const int trials = 200;
+  for (int t = 0; t < trials; ++t) {
+    std::mt19937_64 rng(static_cast<unsigned>(t + 1));
+    std::normal_distribution<double> noise(0.0, sigma);
+    std::vector<double> x, y;
+    for (int i = 0; i < 200; ++i) {
+      const double z = 0.005 + 0.02 * i / 199.0;
+      x.push_back(z);
+      y.push_back(intercept + slope * z + noise(rng));
+    }
+    const LineFit f = fit_line(x, y);
+    ASSERT_TRUE(f.valid);
+    // Independent answer: the OLS slope SE for white noise is sigma / sqrt(sum (x - xbar)^2).
+    double mx = 0.0, sxx = 0.0;
+    for (double v : x) mx += v / x.size();
+    for (double v : x) sxx += (v - mx) * (v - mx);
+    const double se_true = sigma / std::sqrt(sxx);
+    EXPECT_NEAR(f.slope_se, se_true, 0.35 * se_true);
+    EXPECT_NEAR(f.slope, slope, 5.0 * se_true);
+    if (std::fabs(f.slope - slope) <= f.slope_se) ++covered;
+  }
+  // A 1-sigma interval covers the truth ~68 % of the time.
+  EXPECT_GT(covered, trials * 0.55);
+  EXPECT_LT(covered, trials * 0.82);
+}
+
+TEST(CalibrationSlope, CorrelatedNoiseWidensTheError) {
+  // AR(1) noise with phi = 0.8: the plain OLS error would be ~3x too small.
+  const double slope = 1e4;
+  int covered = 0;
+  const int trials = 200;
+  for (int t = 0; t < trials; ++t) {
+    std::mt19937_64 rng(static_cast<unsigned>(1000 + t));
+    std::normal_distribution<double> noise(0.0, 1.0);
+    std::vector<double> x, y;
+    double e = 0.0;
+    for (int i = 0; i < 300; ++i) {
+      e = 0.8 * e + noise(rng);
+      const double z = 0.01 * i / 299.0;
+      x.push_back(z);
+      y.push_back(slope * z + e);
+    }
+    const LineFit f = fit_line(x, y);
+    if (std::fabs(f.slope - slope) <= 2.0 * f.slope_se) ++covered;
+  }
+  EXPECT_GT(covered, trials * 0.85);  // 2-sigma coverage ~95 %
+}
+
+TEST(CalibrationPlate, SignConventionOfAHorizontalPlatePushedDown) {
+  // Grains push the plate up (fz < 0, z down) with |F|/L = 3e4 N/m^3 * depth: alpha_z = +3e4.
+  std::vector<drft::dem::IntrusionSample> s;
+  const double L = 0.016, v = 0.01;
+  for (int i = 0; i < 100; ++i) {
+    drft::dem::IntrusionSample q;
+    q.t_s = i * 0.03;
+    q.depth_m = v * q.t_s;
+    q.fz_n = -3e4 * q.depth_m * L;
+    q.fx_n = 0.5e4 * q.depth_m * L;  // pushed toward +x by the grains: alpha_x < 0
+    s.push_back(q);
+  }
+  PlateWindow w;
+  w.depth_lo_m = 0.005;
+  w.depth_hi_m = 0.025;
+  w.skip_travel_m = 0.002;
+  w.speed_mps = v;
+  const PlateAlpha a = fit_plate_alpha(s, L, w, false);
+  ASSERT_TRUE(a.valid);
+  EXPECT_NEAR(a.alpha_z_npm3, 3e4, 1e-6);
+  EXPECT_NEAR(a.alpha_x_npm3, -0.5e4, 1e-6);
+  EXPECT_GE(a.depth_lo_m, 0.005);
+  EXPECT_LE(a.depth_hi_m, 0.025);
+  // Horizontal run at a fixed depth: alpha = -<F/L> / depth.
+  for (auto& q : s) {
+    q.depth_m = 0.02;
+    q.fx_n = -1e4 * 0.02 * L;  // drag against +x motion
+    q.fz_n = -2e4 * 0.02 * L;
+  }
+  PlateWindow h;
+  h.depth_lo_m = -1;
+  h.depth_hi_m = 1;
+  h.speed_mps = v;
+  const PlateAlpha b = fit_plate_alpha(s, L, h, true);
+  ASSERT_TRUE(b.valid);
+  EXPECT_NEAR(b.alpha_x_npm3, 1e4, 1e-6);
+  EXPECT_NEAR(b.alpha_z_npm3, 2e4, 1e-6);
+}
+
+TEST(CalibrationPlate, InertialNumber) {
+  // I = (v/L) d / sqrt(phi g z): v 6 mm/s, L 16 mm, d 2.41 mm, phi 0.8, z 10 mm.
+  EXPECT_NEAR(inertial_number(0.006, 0.016, 0.00241, 0.8, 9.81, 0.01), 0.375 * 0.00241 / std::sqrt(0.8 * 9.81 * 0.01),
+              1e-15);
+}
+
+std::vector<AlphaPoint> grid_from(double zeta, const std::vector<std::pair<std::string, double>>& cz,
+                                  const std::vector<std::pair<std::string, double>>& cx) {
+  auto basis = [](const std::string& name, double b, double g) {
+    // name = letter m n, e.g. "B-11"
+    const char letter = name[0];
+    const int n = name.back() - '0';
+    const int m = std::stoi(name.substr(1, name.size() - 2));
+    const double ph = 2.0 * m * b + n * g;
+    return (letter == 'A' || letter == 'C') ? std::cos(ph) : std::sin(ph);
+  };
+  std::vector<AlphaPoint> pts;
+  for (int i = -3; i <= 3; ++i) {
+    for (int j = -3; j <= 3; ++j) {
+      AlphaPoint p;
+      p.beta_rad = i * kPi / 6;
+      p.gamma_rad = j * kPi / 6;
+      for (const auto& c : cz) p.alpha0_z += zeta * c.second * basis(c.first, p.beta_rad, p.gamma_rad);
+      for (const auto& c : cx) p.alpha0_x += zeta * c.second * basis(c.first, p.beta_rad, p.gamma_rad);
+      pts.push_back(p);
+    }
+  }
+  return pts;
+}
+
+const std::vector<std::pair<std::string, double>> kLiZ = {
+    {"A00", 0.206}, {"A10", 0.169}, {"B11", 0.212}, {"B01", 0.358}, {"B-11", 0.055}};
+const std::vector<std::pair<std::string, double>> kLiX = {
+    {"C11", -0.124}, {"C01", 0.253}, {"C-11", 0.007}, {"D10", 0.088}};
+
+double term(const FourierFit& f, const std::string& name) {
+  for (const auto& t : f.z_terms) if (t.name == name) return t.normalised;
+  for (const auto& t : f.x_terms) if (t.name == name) return t.normalised;
+  return NAN;
+}
+
+TEST(CalibrationFourier, RecoversLiGenericCoefficientsExactly) {
+  const double zeta = 5000.0;
+  const FourierFit f = fit_fourier(grid_from(zeta, kLiZ, kLiX), false);
+  EXPECT_NEAR(f.zeta0_kgpm3, zeta, 1e-9 * zeta);
+  for (const auto& c : kLiZ) EXPECT_NEAR(term(f, c.first), c.second, 1e-12) << c.first;
+  for (const auto& c : kLiX) EXPECT_NEAR(term(f, c.first), c.second, 1e-12) << c.first;
+  EXPECT_NEAR(f.r2_z, 1.0, 1e-12);
+  EXPECT_NEAR(f.r2_x, 1.0, 1e-12);
+  EXPECT_LT(f.zeta0_se_kgpm3, 1e-8 * zeta);
+  // Reference values of physics.md 1.3 through the fitted model.
+  const AlphaValue v = eval_fourier(f, kPi / 4, 0.0);
+  EXPECT_NEAR(v.z / zeta, 0.363, 5e-4);
+  EXPECT_NEAR(v.x / zeta, 0.341, 5e-4);
+}
+
+TEST(CalibrationFourier, FullSetRecoversExtraTermsExactly) {
+  auto z = kLiZ;
+  z.push_back({"B10", 0.03});
+  z.push_back({"A01", -0.02});
+  z.push_back({"A11", 0.04});
+  auto x = kLiX;
+  x.push_back({"C00", 0.01});
+  x.push_back({"D01", 0.05});
+  const FourierFit f = fit_fourier(grid_from(1000.0, z, x), true);
+  EXPECT_NEAR(f.zeta0_kgpm3, 1000.0 * (1.0 + 0.04 * std::cos(kPi / 2)), 1e-9);  // A01 cos(90) = 0, A11 cos(90) = 0
+  for (const auto& c : z) EXPECT_NEAR(term(f, c.first), c.second, 1e-11) << c.first;
+  for (const auto& c : x) EXPECT_NEAR(term(f, c.first), c.second, 1e-11) << c.first;
+  EXPECT_NEAR(term(f, "A-11"), 0.0, 1e-11);
+}
+
+TEST(CalibrationFourier, NoisyTableWithinErrors) {
+  const double zeta = 5000.0, sigma = 100.0;  // 2 % of zeta
+  std::vector<AlphaPoint> pts = grid_from(zeta, kLiZ, kLiX);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (auto& p : pts) {
+    p.alpha0_z += noise(rng);
+    p.alpha0_x += noise(rng);
+  }
+  const FourierFit f = fit_fourier(pts, false);
+  EXPECT_NEAR(f.zeta0_kgpm3, zeta, 4.0 * f.zeta0_se_kgpm3);
+  EXPECT_GT(f.zeta0_se_kgpm3, 0.0);
+  EXPECT_LT(f.zeta0_se_kgpm3, 3.0 * sigma);
+  int within = 0, total = 0;
+  for (const auto& t : f.z_terms) {
+    for (const auto& c : kLiZ) {
+      if (c.first == t.name) {
+        ++total;
+        if (std::fabs(t.value_kgpm3 - zeta * c.second) <= 3.0 * t.se_kgpm3) ++within;
+      }
+    }
+  }
+  for (const auto& t : f.x_terms) {
+    for (const auto& c : kLiX) {
+      if (c.first == t.name) {
+        ++total;
+        if (std::fabs(t.value_kgpm3 - zeta * c.second) <= 3.0 * t.se_kgpm3) ++within;
+      }
+    }
+  }
+  EXPECT_EQ(total, 9);
+  EXPECT_GE(within, 8);
+  EXPECT_NEAR(f.rms_z_kgpm3, sigma, 0.35 * sigma);
+  EXPECT_EQ(f.residual_z.size(), pts.size());
+}
+
+TEST(CalibrationFourier, RankDeficientGridIsAnError) {
+  std::vector<AlphaPoint> pts = grid_from(1.0, kLiZ, kLiX);
+  pts.resize(3);
+  EXPECT_THROW(fit_fourier(pts, false), drft::NumericsError);
+}
+
+TEST(CalibrationLambda, RecoversLambdaRhoV2) {
+  // excess = lambda rho v^2 with lambda 2.5, rho 20 kg/m^3 (monolayer areal density), 3 % noise.
+  std::vector<LambdaRun> runs;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (double v : {0.3, 0.9, 1.7, 3.4, 7.0}) {
+    LambdaRun r;
+    r.speed_mps = v;
+    const double truth = 2.5 * 20.0 * v * v;
+    r.excess_se_npm2 = 0.03 * truth + 0.5;
+    r.excess_npm2 = truth + r.excess_se_npm2 * noise(rng);
+    runs.push_back(r);
+  }
+  const LambdaFit f = fit_lambda(runs, 20.0);
+  ASSERT_TRUE(f.valid);
+  EXPECT_NEAR(f.lambda, 2.5, 3.0 * f.lambda_se);
+  EXPECT_GT(f.lambda_se, 0.0);
+  EXPECT_LT(f.lambda_se, 0.2);
+  EXPECT_GT(f.r2, 0.99);
+}
+
+}  // namespace

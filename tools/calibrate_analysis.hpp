@@ -1,0 +1,66 @@
+// From plate-run results to the calibration: alpha per run, the measured
+// alpha0(beta, gamma) table, Fourier fits, the checks (inertial number, speed
+// halving, wall, gravity), lambda, and the media (Fourier and table).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "calibrate_runs.hpp"
+#include "calibrate_spec.hpp"
+#include "drft/dem/calibration.hpp"
+#include "drft/solver/medium.hpp"
+
+namespace drft::cli::calibrate {
+
+// Bulk properties of a bed (window 3 grain diameters inside the walls, below the surface).
+struct BedStats {
+  double gravity_mps2 = 9.81;
+  double mean_diameter_m = 0.0;
+  double packing_fraction = 0.0;
+  // Grain mass per unit bed area [kg/m^2 per metre of thickness, i.e. kg/m^3 for the
+  // unit-thickness convention]: phi rho_s for disc masses, phi rho_s (4/3) r for sphere
+  // masses (one monolayer treated as unit thickness, physics.md 7.2).
+  double bulk_density_kgpm3 = 0.0;
+  double width_m = 0.0, depth_m = 0.0;
+  std::size_t grains = 0;
+  std::string mass_model;
+  nlohmann::json info;  // the bed file's provenance
+};
+BedStats bed_stats(const dem::Bed& bed);
+
+struct RunAnalysis {
+  const RunResult* run = nullptr;
+  calib::PlateAlpha alpha;         // [N/m^3]
+  double gravity_mps2 = 9.81;
+  double inertial_max = 0.0;       // at the shallowest fitted depth
+  double inertial_mean = 0.0;      // at the mean fitted depth
+};
+
+struct Calibration {
+  std::vector<RunAnalysis> runs;   // same order as the results
+  std::vector<calib::AlphaPoint> table;  // grid runs, alpha0 [kg/m^3]
+  std::vector<double> table_se_x, table_se_z;
+  calib::FourierFit generic;
+  bool has_full = false;
+  calib::FourierFit full;
+  calib::LambdaFit lambda;
+  std::vector<calib::LambdaRun> lambda_runs;
+  double alpha_z_0_90_npm3 = 0.0, alpha_z_0_90_se_npm3 = 0.0;  // measured (grid run), NaN if absent
+  nlohmann::json checks;           // speed halving, wall, gravity, inertial-number summary
+  Medium medium;                   // Fourier (generic) medium
+  bool has_table_medium = false;
+  Medium table_medium;             // raw table as a tabulated alpha model
+  nlohmann::json calibration_json; // everything, for calibration.json
+};
+
+Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& results, const BedStats& main,
+                    const BedStats* wide, const BedStats* gravity_bed, double wall_seconds);
+
+// The measured table as CSV: beta_deg,gamma_deg,alpha0_x_kgpm3,alpha0_z_kgpm3,se_x,se_z,
+// fit_x,fit_z (generic Fourier), inertial_max, samples.
+std::string table_csv(const Calibration& c);
+
+}  // namespace drft::cli::calibrate
