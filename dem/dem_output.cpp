@@ -1,6 +1,7 @@
 #include "drft/dem/dem_output.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -18,6 +19,20 @@ void put(std::string& s, const char* fmt, A... args) {
   char buf[256];
   const int n = std::snprintf(buf, sizeof buf, fmt, args...);
   if (n > 0) s.append(buf, static_cast<std::size_t>(std::min(n, static_cast<int>(sizeof buf) - 1)));
+}
+
+// Appends v as printf("%.<precision>g") would, without the format parsing
+// (std::to_chars general format is specified as that printf conversion).
+void put_g(std::string& s, double v, int precision) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision);
+  s.append(buf, r.ptr);
+}
+template <class I>
+void put_i(std::string& s, I v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  s.append(buf, r.ptr);
 }
 
 struct FrameAtom {
@@ -82,8 +97,15 @@ void FrameWriter::write(const Simulation& sim) {
     for (const auto& a : atoms) yhi = std::max(yhi, a.y + a.r);
     put(s, "ITEM: BOX BOUNDS ff ff pp\n%.9g %.9g\n%.9g %.9g\n-0.5 0.5\n", w.left_x_m, w.right_x_m, ylo, yhi);
     s += "ITEM: ATOMS id type x y z radius vx vy vz omegaz\n";
-    for (const auto& a : atoms) {
-      put(s, "%ld %d %.7g %.7g 0 %.6g %.6g %.6g 0 %.6g\n", a.id, a.type, a.x, a.y, a.r, a.vx, a.vy, a.w);
+    for (const auto& a : atoms) {  // "%ld %d %.7g %.7g 0 %.6g %.6g %.6g 0 %.6g\n"
+      put_i(s, a.id); s += ' ';
+      put_i(s, a.type); s += ' ';
+      put_g(s, a.x, 7); s += ' ';
+      put_g(s, a.y, 7); s += " 0 ";
+      put_g(s, a.r, 6); s += ' ';
+      put_g(s, a.vx, 6); s += ' ';
+      put_g(s, a.vy, 6); s += " 0 ";
+      put_g(s, a.w, 6); s += '\n';
     }
     write_file_atomic(dir + name + ".dump", s);
   }
@@ -92,15 +114,28 @@ void FrameWriter::write(const Simulation& sim) {
     s.reserve(atoms.size() * 80 + 256);
     put(s, "# vtk DataFile Version 3.0\ndrft dem t = %.9g s\nASCII\nDATASET POLYDATA\nPOINTS %zu double\n",
         sim.time_s(), atoms.size());
-    for (const auto& a : atoms) put(s, "%.7g %.7g 0\n", a.x, a.y);
+    for (const auto& a : atoms) {
+      put_g(s, a.x, 7); s += ' ';
+      put_g(s, a.y, 7); s += " 0\n";
+    }
     put(s, "VERTICES %zu %zu\n", atoms.size(), 2 * atoms.size());
-    for (std::size_t i = 0; i < atoms.size(); ++i) put(s, "1 %zu\n", i);
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+      s += "1 ";
+      put_i(s, i); s += '\n';
+    }
     put(s, "POINT_DATA %zu\nSCALARS radius double 1\nLOOKUP_TABLE default\n", atoms.size());
-    for (const auto& a : atoms) put(s, "%.6g\n", a.r);
+    for (const auto& a : atoms) {
+      put_g(s, a.r, 6); s += '\n';
+    }
     s += "SCALARS type int 1\nLOOKUP_TABLE default\n";
-    for (const auto& a : atoms) put(s, "%d\n", a.type);
+    for (const auto& a : atoms) {
+      put_i(s, a.type); s += '\n';
+    }
     s += "VECTORS velocity double\n";
-    for (const auto& a : atoms) put(s, "%.6g %.6g 0\n", a.vx, a.vy);
+    for (const auto& a : atoms) {
+      put_g(s, a.vx, 6); s += ' ';
+      put_g(s, a.vy, 6); s += " 0\n";
+    }
     write_file_atomic(dir + name + ".vtk", s);
   }
   ++written;

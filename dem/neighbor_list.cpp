@@ -7,109 +7,158 @@ namespace drft::dem {
 
 namespace {
 constexpr std::size_t kMaxCellsPerGrain = 8;  // grid size cap (ejecta far from the bed)
+constexpr double kMaxAllowanceOverRadius = 2.0;  // a_i <= skin/2 + 2 r_max
 }
 
-void NeighborList::build_grid(const Particles& p, double cell) {
+void NeighborList::compute_allowances(const Particles& p) {
   const std::size_t n = p.size();
-  double xmin = 0.0, xmax = 0.0, zmin = 0.0, zmax = 0.0;
-  if (n > 0) {
-    const auto [xlo, xhi] = std::minmax_element(p.x_m.begin(), p.x_m.end());
-    const auto [zlo, zhi] = std::minmax_element(p.z_m.begin(), p.z_m.end());
-    xmin = *xlo; xmax = *xhi; zmin = *zlo; zmax = *zhi;
-  }
-  const std::size_t cap = kMaxCellsPerGrain * n + 64;
-  while (true) {
-    grid_.nx = static_cast<int>((xmax - xmin) / cell) + 1;
-    grid_.nz = static_cast<int>((zmax - zmin) / cell) + 1;
-    if (static_cast<std::size_t>(grid_.nx) * static_cast<std::size_t>(grid_.nz) <= cap) break;
-    cell *= 1.5;  // larger cells stay correct (the stencil still covers the cutoff)
-  }
-  grid_.x0 = xmin;
-  grid_.z0 = zmin;
-  grid_.cell = cell;
-  const std::size_t ncell = static_cast<std::size_t>(grid_.nx) * static_cast<std::size_t>(grid_.nz);
-  std::vector<int> cell_of(n);
-  grid_.cell_start.assign(ncell + 1, 0);
+  const double half = 0.5 * skin_m_;
+  allowance_.assign(n, half);
+  max_allowance_ = half;
+  any_wide_ = false;
+  if (!(horizon_s_ > 0.0)) return;
+  const double h = horizon_s_, cap = half + kMaxAllowanceOverRadius * p.max_radius();
   for (std::size_t i = 0; i < n; ++i) {
-    const int cx = std::min(grid_.nx - 1, static_cast<int>((p.x_m[i] - xmin) / cell));
-    const int cz = std::min(grid_.nz - 1, static_cast<int>((p.z_m[i] - zmin) / cell));
-    cell_of[i] = cz * grid_.nx + cx;
-    ++grid_.cell_start[static_cast<std::size_t>(cell_of[i]) + 1];
+    const double v = std::sqrt(p.vx_mps[i] * p.vx_mps[i] + p.vz_mps[i] * p.vz_mps[i]);
+    const double a = std::sqrt(p.fx_n[i] * p.fx_n[i] + p.fz_n[i] * p.fz_n[i]) * p.inv_mass[i];
+    const double reach = v * h + 0.5 * a * h * h;
+    if (reach > half) {
+      allowance_[i] = std::min(reach, cap);
+      max_allowance_ = std::max(max_allowance_, allowance_[i]);
+      any_wide_ = true;
+    }
   }
-  for (std::size_t c = 0; c < ncell; ++c) grid_.cell_start[c + 1] += grid_.cell_start[c];
-  grid_.cell_items.assign(n, 0);
-  std::vector<int> fill(grid_.cell_start.begin(), grid_.cell_start.end() - 1);
+}
+
+// Pairs with at least one wide grain, found from the wide side with a stencil
+// that covers r_w + a_w + r_max + a_max; a pair of two wide grains is taken
+// from the lower id only. Sorted by (row = lower id, partner).
+void NeighborList::collect_wide_pairs(const Particles& p) {
+  wide_pairs_.clear();
+  if (!any_wide_) return;
+  const Grid& g = grid_;
+  const double rmax = p.max_radius();
+  for (std::size_t w = 0; w < p.size(); ++w) {
+    if (!wide(w)) continue;
+    const double xw = p.x_m[w], zw = p.z_m[w], rw = p.radius_m[w], aw = allowance_[w];
+    const int m = static_cast<int>(std::ceil((rw + aw + rmax + max_allowance_) / g.cell));
+    const int cx = g.col(xw), cz = g.row(zw);
+    for (int zz = std::max(0, cz - m); zz <= std::min(g.nz - 1, cz + m); ++zz) {
+      for (int xx = std::max(0, cx - m); xx <= std::min(g.nx - 1, cx + m); ++xx) {
+        const std::size_t c = static_cast<std::size_t>(zz * g.nx + xx);
+        for (int k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) {
+          const auto j = static_cast<std::size_t>(g.cell_items[static_cast<std::size_t>(k)]);
+          if (j == w || (j < w && wide(j))) continue;
+          const double dx = xw - p.x_m[j], dz = zw - p.z_m[j];
+          const double cut = rw + p.radius_m[j] + (aw + allowance_[j]);
+          if (dx * dx + dz * dz >= cut * cut) continue;
+          const int lo = static_cast<int>(std::min(w, j)), hi = static_cast<int>(std::max(w, j));
+          wide_pairs_.emplace_back(lo, hi);
+        }
+      }
+    }
+  }
+  std::sort(wide_pairs_.begin(), wide_pairs_.end());
+}
+
+// Rows of grains with the base allowance: 3x3 cells (cell >= 2 r_max + skin),
+// partners j > i that are not wide; then the pairs of wide grains of that row.
+void NeighborList::build_rows(const Particles& p) {
+  const std::size_t n = p.size();
+  const Grid& g = grid_;
+  new_start_.resize(n + 1);
+  new_start_[0] = 0;
+  new_nb_.clear();
+  std::size_t e = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    grid_.cell_items[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[i])]++)] = static_cast<int>(i);
+    const std::size_t row_begin = new_nb_.size();
+    if (!any_wide_ || !wide(i)) {
+      const double xi = p.x_m[i], zi = p.z_m[i], ri = p.radius_m[i];
+      const int cx = g.col(xi), cz = g.row(zi);
+      for (int zz = std::max(0, cz - 1); zz <= std::min(g.nz - 1, cz + 1); ++zz) {
+        for (int xx = std::max(0, cx - 1); xx <= std::min(g.nx - 1, cx + 1); ++xx) {
+          const std::size_t c = static_cast<std::size_t>(zz * g.nx + xx);
+          for (int k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) {
+            const int j = g.cell_items[static_cast<std::size_t>(k)];
+            if (j <= static_cast<int>(i)) continue;
+            const auto jj = static_cast<std::size_t>(j);
+            if (any_wide_ && wide(jj)) continue;
+            const double ddx = xi - p.x_m[jj], ddz = zi - p.z_m[jj];
+            const double cut = ri + p.radius_m[jj] + skin_m_;
+            if (ddx * ddx + ddz * ddz < cut * cut) new_nb_.push_back(j);
+          }
+        }
+      }
+    }
+    for (; e < wide_pairs_.size() && wide_pairs_[e].first == static_cast<int>(i); ++e) {
+      new_nb_.push_back(wide_pairs_[e].second);
+    }
+    std::sort(new_nb_.begin() + static_cast<std::ptrdiff_t>(row_begin), new_nb_.end());
+    new_start_[i + 1] = static_cast<int>(new_nb_.size());
+  }
+}
+
+// Carry history over by (i, j): old and new rows are both sorted by j.
+void NeighborList::carry_history() {
+  const std::size_t n = new_start_.size() - 1;
+  new_xt_.assign(new_nb_.size(), 0.0);
+  new_xr_.assign(new_nb_.size(), 0.0);
+  const std::size_t old_rows = row_start_.size() - 1;
+  for (std::size_t i = 0; i < n && i < old_rows; ++i) {
+    auto a = static_cast<std::size_t>(row_start_[i]);
+    const auto a_end = static_cast<std::size_t>(row_start_[i + 1]);
+    for (auto b = static_cast<std::size_t>(new_start_[i]); b < static_cast<std::size_t>(new_start_[i + 1]) && a < a_end;
+         ++b) {
+      while (a < a_end && neighbors_[a] < new_nb_[b]) ++a;
+      if (a < a_end && neighbors_[a] == new_nb_[b]) {
+        new_xt_[b] = xi_t_[a];
+        new_xr_[b] = xi_roll_[a];
+      }
+    }
+  }
+  row_start_.swap(new_start_);
+  neighbors_.swap(new_nb_);
+  xi_t_.swap(new_xt_);
+  xi_roll_.swap(new_xr_);
+}
+
+void NeighborList::pair_constants(const Particles& p) {
+  r_eff_.resize(neighbors_.size());
+  m_eff_.resize(neighbors_.size());
+  const std::size_t n = row_start_.size() - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ri = p.radius_m[i], mi = p.mass_kg[i];
+    for (auto k = static_cast<std::size_t>(row_start_[i]); k < static_cast<std::size_t>(row_start_[i + 1]); ++k) {
+      const auto j = static_cast<std::size_t>(neighbors_[k]);
+      r_eff_[k] = ri * p.radius_m[j] / (ri + p.radius_m[j]);
+      m_eff_[k] = mi * p.mass_kg[j] / (mi + p.mass_kg[j]);
+    }
   }
 }
 
 void NeighborList::build(const Particles& p) {
-  const std::size_t n = p.size();
-  const double rmax = p.max_radius();
-  build_grid(p, std::max(2.0 * rmax + skin_m_, 1e-12));
-
-  std::vector<int> new_start(n + 1, 0);
-  std::vector<int> new_nb;
-  new_nb.reserve(neighbors_.size() + 4 * n);
-  const Grid& g = grid_;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = p.x_m[i], zi = p.z_m[i], ri = p.radius_m[i];
-    const int cx = std::min(g.nx - 1, static_cast<int>((xi - g.x0) / g.cell));
-    const int cz = std::min(g.nz - 1, static_cast<int>((zi - g.z0) / g.cell));
-    const std::size_t row_begin = new_nb.size();
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int zz = cz + dz;
-      if (zz < 0 || zz >= g.nz) continue;
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int xx = cx + dx;
-        if (xx < 0 || xx >= g.nx) continue;
-        const std::size_t c = static_cast<std::size_t>(zz * g.nx + xx);
-        for (int k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) {
-          const int j = g.cell_items[static_cast<std::size_t>(k)];
-          if (j <= static_cast<int>(i)) continue;
-          const double ddx = xi - p.x_m[static_cast<std::size_t>(j)];
-          const double ddz = zi - p.z_m[static_cast<std::size_t>(j)];
-          const double cut = ri + p.radius_m[static_cast<std::size_t>(j)] + skin_m_;
-          if (ddx * ddx + ddz * ddz < cut * cut) new_nb.push_back(j);
-        }
-      }
-    }
-    std::sort(new_nb.begin() + static_cast<std::ptrdiff_t>(row_begin), new_nb.end());
-    new_start[i + 1] = static_cast<int>(new_nb.size());
-  }
-
-  // Carry history over by (i, j): both rows are sorted by j.
-  std::vector<double> new_xt(new_nb.size(), 0.0), new_xr(new_nb.size(), 0.0);
-  const std::size_t old_rows = row_start_.size() - 1;
-  for (std::size_t i = 0; i < n && i < old_rows; ++i) {
-    int a = row_start_[i];
-    const int a_end = row_start_[i + 1];
-    for (int b = new_start[i]; b < new_start[i + 1] && a < a_end; ++b) {
-      while (a < a_end && neighbors_[static_cast<std::size_t>(a)] < new_nb[static_cast<std::size_t>(b)]) ++a;
-      if (a < a_end && neighbors_[static_cast<std::size_t>(a)] == new_nb[static_cast<std::size_t>(b)]) {
-        new_xt[static_cast<std::size_t>(b)] = xi_t_[static_cast<std::size_t>(a)];
-        new_xr[static_cast<std::size_t>(b)] = xi_roll_[static_cast<std::size_t>(a)];
-      }
-    }
-  }
-  row_start_.swap(new_start);
-  neighbors_.swap(new_nb);
-  xi_t_.swap(new_xt);
-  xi_roll_.swap(new_xr);
-  x_ref_ = p.x_m;
-  z_ref_ = p.z_m;
+  compute_allowances(p);
+  grid_.build(p.x_m, p.z_m, std::max(2.0 * p.max_radius() + skin_m_, 1e-12), kMaxCellsPerGrain);
+  collect_wide_pairs(p);
+  build_rows(p);
+  carry_history();
+  pair_constants(p);
+  x_ref_.assign(p.x_m.begin(), p.x_m.end());
+  z_ref_.assign(p.z_m.begin(), p.z_m.end());
   ++builds_;
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) const {
   if (x_ref_.size() != p.size()) return true;
-  const double lim2 = 0.25 * skin_m_ * skin_m_;
+  const double* x = p.x_m.data();
+  const double* z = p.z_m.data();
+  const double* a = allowance_.data();
+  bool out = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double dx = p.x_m[i] - x_ref_[i], dz = p.z_m[i] - z_ref_[i];
-    if (dx * dx + dz * dz > lim2) return true;
+    const double dx = x[i] - x_ref_[i], dz = z[i] - z_ref_[i];
+    out |= dx * dx + dz * dz > a[i] * a[i];  // branch-free: vectorises
   }
-  return false;
+  return out;
 }
 
 std::vector<PairHistory> NeighborList::export_history() const {

@@ -3,58 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pair_kernel.hpp"
+
 namespace drft::dem {
 
-namespace {
-
-// Result of one contact in world components: force on i, torques on i and j.
-struct PairResult {
-  double fx, fz;    // force on i (on j: minus this)
-  double ft;        // tangential component along t = (-nz, nx)
-  double froll;     // rolling force (torque r_eff * froll on i, -r_eff * froll on j)
-};
-
-// n = unit vector from j to i; dvx, dvz = v_i - v_j; wsum = R_i w_i + R_j w_j
-// (contact-point spin velocity, full radii as in LAMMPS); wdiff = w_i - w_j.
-inline PairResult contact(const ContactLaw& law, double nx, double nz, double delta, double r_eff,
-                          double m_eff, double dvx, double dvz, double wsum, double wdiff,
-                          double dt, double& xi_t, double& xi_r) {
-  const double tx = -nz, tz = nx;
-  ContactInput in;
-  in.overlap_m = delta;
-  in.r_eff_m = r_eff;
-  in.m_eff_kg = m_eff;
-  in.vn_mps = dvx * nx + dvz * nz;
-  in.vt_mps = dvx * tx + dvz * tz - wsum;
-  in.vroll_mps = r_eff * wdiff;
-  in.dt_s = dt;
-  const ContactOutput out = evaluate_contact(law, in, xi_t, xi_r);
-  return {out.fn_n * nx + out.ft_n * tx, out.fn_n * nz + out.ft_n * tz, out.ft_n, out.froll_n};
-}
-
-}  // namespace
+using detail::contact;
+using detail::PairResult;
 
 Simulation::Simulation(Particles grains, const ContactLaw& law, const BoxWalls& walls,
                        const SimulationOptions& options)
     : grains_(std::move(grains)), law_(law), walls_(walls), options_(options) {
   if (options_.skin_m <= 0.0) options_.skin_m = 0.3 * std::max(grains_.mean_radius(), 1e-9);
-  nlist_ = NeighborList(options_.skin_m);
-  wall_xi_t_.assign(kWallCount * grains_.size(), 0.0);
-  wall_xi_roll_.assign(kWallCount * grains_.size(), 0.0);
+  nlist_ = NeighborList(options_.skin_m, std::max(0.0, options_.skin_horizon_steps) * options_.dt_s);
   refresh();
 }
 
 void Simulation::refresh() {
-  if (wall_xi_t_.size() != kWallCount * grains_.size()) {
-    wall_xi_t_.assign(kWallCount * grains_.size(), 0.0);
-    wall_xi_roll_.assign(kWallCount * grains_.size(), 0.0);
-  }
+  wall_contacts_.resize(grains_.size());
+  rmax_ = grains_.max_radius();
   nlist_.build(grains_);
-  for (auto& d : discs_) rebuild_body(d.nb, d.body.x_m, d.body.z_m, d.body.radius_m, false, nullptr);
-  for (auto& p : plates_) {
-    rebuild_body(p.nb, p.body.x_m, p.body.z_m, 0.5 * p.body.length_m + p.body.half_thickness_m, true,
-                 &p.body);
-  }
+  wall_contacts_.select(nlist_, grains_, walls_);
+  for (auto& d : discs_) rebuild_disc(d);
+  for (auto& p : plates_) rebuild_plate(p);
   compute_forces(false);
 }
 
@@ -127,38 +97,50 @@ void Simulation::kick() {
 }
 
 void Simulation::update_lists() {
-  const double half = 0.5 * nlist_.skin_m();
-  if (nlist_.needs_rebuild(grains_)) nlist_.build(grains_);
+  if (nlist_.needs_rebuild(grains_)) {
+    nlist_.build(grains_);
+    wall_contacts_.select(nlist_, grains_, walls_);
+  }
   auto stale = [&](const BodyNeighbors& nb, double x, double z) {
     const double dx = x - nb.x_ref, dz = z - nb.z_ref;
-    return nb.list_build != nlist_.builds() || dx * dx + dz * dz > half * half;
+    return nb.list_build != nlist_.builds() || dx * dx + dz * dz > nb.allowance * nb.allowance;
   };
   for (auto& d : discs_) {
-    if (stale(d.nb, d.body.x_m, d.body.z_m)) {
-      rebuild_body(d.nb, d.body.x_m, d.body.z_m, d.body.radius_m, false, nullptr);
-    }
+    if (stale(d.nb, d.body.x_m, d.body.z_m)) rebuild_disc(d);
   }
   for (auto& p : plates_) {
-    if (stale(p.nb, p.body.x_m, p.body.z_m)) {
-      rebuild_body(p.nb, p.body.x_m, p.body.z_m, 0.5 * p.body.length_m + p.body.half_thickness_m,
-                   true, &p.body);
-    }
+    if (stale(p.nb, p.body.x_m, p.body.z_m)) rebuild_plate(p);
   }
 }
 
-// Candidates: grains whose surface is within 1.5 skins of the body. Grains
-// move <= skin/2 from their list positions and the body <= skin/2 from its
-// reference, so no contact can be missed until the next rebuild.
-void Simulation::rebuild_body(BodyNeighbors& nb, double x, double z, double reach, bool is_plate,
+void Simulation::rebuild_disc(DiscEntry& d) {
+  const DiscBody& b = d.body;
+  rebuild_body(d.nb, b.x_m, b.z_m, b.vx_mps, b.vz_mps, b.radius_m, nullptr);
+}
+
+void Simulation::rebuild_plate(PlateEntry& p) {
+  const PlateBody& b = p.body;
+  rebuild_body(p.nb, b.x_m, b.z_m, b.vx_mps, b.vz_mps, 0.5 * b.length_m + b.half_thickness_m, &b);
+}
+
+// The body gets an allowance s_b like a grain (skin/2, or the distance it
+// covers in the horizon at its speed). Candidates: grains whose surface is
+// within 2 a_j + s_b of the body. Grains move <= a_j from their list positions
+// (so <= 2 a_j from where they are now) and the body <= s_b from its
+// reference, so no contact can be missed until the next refresh.
+void Simulation::rebuild_body(BodyNeighbors& nb, double x, double z, double vx, double vz, double reach,
                               const PlateBody* pl) {
   const auto& g = nlist_.grid();
-  const double skin = nlist_.skin_m();
-  const double ext = reach + grains_.max_radius() + 2.0 * skin;
+  const double half = 0.5 * nlist_.skin_m();
+  const double sb = std::min(std::max(half, std::hypot(vx, vz) * nlist_.horizon_s()), half + 2.0 * rmax_);
+  const std::vector<double>& allow = nlist_.allowance();
+  const double ext = reach + rmax_ + 3.0 * nlist_.max_allowance() + sb;
   const int cx0 = std::max(0, static_cast<int>(std::floor((x - ext - g.x0) / g.cell)));
   const int cx1 = std::min(g.nx - 1, static_cast<int>(std::floor((x + ext - g.x0) / g.cell)));
   const int cz0 = std::max(0, static_cast<int>(std::floor((z - ext - g.z0) / g.cell)));
   const int cz1 = std::min(g.nz - 1, static_cast<int>(std::floor((z + ext - g.z0) / g.cell)));
-  std::vector<int> ids;
+  std::vector<int>& ids = body_ids_;
+  ids.clear();
   for (int cz = cz0; cz <= cz1; ++cz) {
     for (int cx = cx0; cx <= cx1; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cz * g.nx + cx);
@@ -166,7 +148,7 @@ void Simulation::rebuild_body(BodyNeighbors& nb, double x, double z, double reac
         const int j = g.cell_items[static_cast<std::size_t>(k)];
         const auto jj = static_cast<std::size_t>(j);
         double dist = 0.0;
-        if (is_plate) {
+        if (pl != nullptr) {
           const double ux = std::cos(pl->beta_rad), uz = -std::sin(pl->beta_rad);
           const double px = grains_.x_m[jj] - x, pz = grains_.z_m[jj] - z;
           const double s = std::clamp(px * ux + pz * uz, -0.5 * pl->length_m, 0.5 * pl->length_m);
@@ -174,11 +156,20 @@ void Simulation::rebuild_body(BodyNeighbors& nb, double x, double z, double reac
         } else {
           dist = std::hypot(grains_.x_m[jj] - x, grains_.z_m[jj] - z) - reach;
         }
-        if (dist < grains_.radius_m[jj] + 1.5 * skin) ids.push_back(j);
+        if (dist < grains_.radius_m[jj] + 2.0 * allow[jj] + sb) ids.push_back(j);
       }
     }
   }
   std::sort(ids.begin(), ids.end());
+  carry_body_history(nb, ids);
+  nb.x_ref = x;
+  nb.z_ref = z;
+  nb.allowance = sb;
+  nb.list_build = nlist_.builds();
+}
+
+// New candidate ids (sorted) with the springs of those already listed.
+void Simulation::carry_body_history(BodyNeighbors& nb, std::vector<int>& ids) {
   std::vector<double> xt(ids.size(), 0.0), xr(ids.size(), 0.0);
   std::size_t a = 0;
   for (std::size_t b = 0; b < ids.size() && a < nb.ids.size(); ++b) {
@@ -191,9 +182,6 @@ void Simulation::rebuild_body(BodyNeighbors& nb, double x, double z, double reac
   nb.ids.swap(ids);
   nb.xi_t.swap(xt);
   nb.xi_roll.swap(xr);
-  nb.x_ref = x;
-  nb.z_ref = z;
-  nb.list_build = nlist_.builds();
 }
 
 void Simulation::compute_forces(bool update_history) {
@@ -210,89 +198,13 @@ void Simulation::compute_forces(bool update_history) {
 }
 
 void Simulation::pair_forces() {
-  Particles& p = grains_;
-  const double dt = hist_dt_;
-  const std::vector<int>& start = nlist_.row_start();
-  const std::vector<int>& nb = nlist_.neighbors();
-  std::vector<double>& xt = nlist_.xi_t();
-  std::vector<double>& xr = nlist_.xi_roll();
-  const double* x = p.x_m.data();
-  const double* z = p.z_m.data();
-  const double* rad = p.radius_m.data();
-  const double* vx = p.vx_mps.data();
-  const double* vz = p.vz_mps.data();
-  const double* w = p.omega_radps.data();
-  const double* mass = p.mass_kg.data();
-  double* fx = p.fx_n.data();
-  double* fz = p.fz_n.data();
-  double* tq = p.torque_nm.data();
-  std::size_t contacts = 0;
-  double max_overlap = 0.0;
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = x[i], zi = z[i], ri = rad[i];
-    double fxi = 0.0, fzi = 0.0, tqi = 0.0;
-    for (int k = start[i]; k < start[i + 1]; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      const auto j = static_cast<std::size_t>(nb[kk]);
-      const double dx = xi - x[j], dz = zi - z[j];
-      const double rsum = ri + rad[j];
-      const double r2 = dx * dx + dz * dz;
-      if (r2 >= rsum * rsum) {
-        xt[kk] = 0.0;
-        xr[kk] = 0.0;
-        continue;
-      }
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const double nx = dx * inv_r, nz = dz * inv_r;
-      const double delta = rsum - r;
-      const double r_eff = ri * rad[j] / rsum;
-      const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
-      const PairResult c = contact(law_, nx, nz, delta, r_eff, m_eff, vx[i] - vx[j], vz[i] - vz[j],
-                                   ri * w[i] + rad[j] * w[j], w[i] - w[j], dt, xt[kk], xr[kk]);
-      fxi += c.fx;
-      fzi += c.fz;
-      fx[j] -= c.fx;
-      fz[j] -= c.fz;
-      tqi += -(ri - 0.5 * delta) * c.ft + r_eff * c.froll;
-      tq[j] += -(rad[j] - 0.5 * delta) * c.ft - r_eff * c.froll;
-      ++contacts;
-      max_overlap = std::max(max_overlap, delta);
-    }
-    fx[i] += fxi;
-    fz[i] += fzi;
-    tq[i] += tqi;
-  }
-  contact_count_ += contacts;
-  max_overlap_m_ = std::max(max_overlap_m_, max_overlap);
+  const PairForceStats st = add_pair_forces(law_, nlist_, hist_dt_, grains_);
+  contact_count_ += st.contacts;
+  max_overlap_m_ = std::max(max_overlap_m_, st.max_overlap_m);
 }
 
 void Simulation::wall_forces() {
-  Particles& p = grains_;
-  const std::size_t n = p.size();
-  const double dt = hist_dt_;
-  const double nxs[kWallCount] = {0.0, 1.0, -1.0}, nzs[kWallCount] = {-1.0, 0.0, 0.0};
-  const bool on[kWallCount] = {walls_.has_floor, walls_.has_sides, walls_.has_sides};
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = p.radius_m[i];
-    const double deltas[kWallCount] = {p.z_m[i] + r - walls_.floor_z_m, walls_.left_x_m - (p.x_m[i] - r),
-                                       p.x_m[i] + r - walls_.right_x_m};
-    for (int w = 0; w < kWallCount; ++w) {
-      const std::size_t h = static_cast<std::size_t>(w) * n + i;
-      if (!on[w] || deltas[w] <= 0.0) {
-        if (wall_xi_t_[h] != 0.0) wall_xi_t_[h] = 0.0;  // avoid a store per grain per wall
-        if (wall_xi_roll_[h] != 0.0) wall_xi_roll_[h] = 0.0;
-        continue;
-      }
-      const PairResult c = contact(law_, nxs[w], nzs[w], deltas[w], r, p.mass_kg[i], p.vx_mps[i], p.vz_mps[i],
-                                   r * p.omega_radps[i], p.omega_radps[i], dt, wall_xi_t_[h], wall_xi_roll_[h]);
-      p.fx_n[i] += c.fx;
-      p.fz_n[i] += c.fz;
-      p.torque_nm[i] += -(r - 0.5 * deltas[w]) * c.ft + r * c.froll;
-      max_overlap_m_ = std::max(max_overlap_m_, deltas[w]);
-    }
-  }
+  max_overlap_m_ = std::max(max_overlap_m_, wall_contacts_.add_forces(law_, walls_, hist_dt_, grains_));
 }
 
 void Simulation::disc_forces(DiscEntry& d) {
@@ -403,27 +315,14 @@ void Simulation::plate_forces(PlateEntry& e) {
 ContactState Simulation::export_contacts() const {
   ContactState s;
   s.pairs = nlist_.export_history();
-  const std::size_t n = grains_.size();
-  for (int w = 0; w < kWallCount; ++w) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t h = static_cast<std::size_t>(w) * n + i;
-      if (wall_xi_t_[h] != 0.0 || wall_xi_roll_[h] != 0.0) {
-        s.walls.push_back({static_cast<int>(i), w, wall_xi_t_[h], wall_xi_roll_[h]});
-      }
-    }
-  }
+  s.walls = wall_contacts_.export_history();
   return s;
 }
 
 void Simulation::import_contacts(const ContactState& s) {
   nlist_.import_history(s.pairs);
-  const std::size_t n = grains_.size();
-  for (const auto& w : s.walls) {
-    if (w.i < 0 || static_cast<std::size_t>(w.i) >= n || w.wall < 0 || w.wall >= kWallCount) continue;
-    const std::size_t h = static_cast<std::size_t>(w.wall) * n + static_cast<std::size_t>(w.i);
-    wall_xi_t_[h] = w.xi_t_m;
-    wall_xi_roll_[h] = w.xi_roll_m;
-  }
+  wall_contacts_.import_history(s.walls);
+  wall_contacts_.select(nlist_, grains_, walls_);  // zero grains that cannot touch a wall
   compute_forces(false);
 }
 

@@ -5,10 +5,15 @@
 //   DRFT_DEM_BENCH_BED=path/to/bed.bed build/bench/bench_dem
 //
 // Without the variable the bed is built once from data/configs/dem_bed_paper.json
-// (about a minute) and cached as ./dem_bench_bed.bed. Counters:
-// particle_steps_per_s = grains x steps / wall time (one core).
+// (about a minute) and cached as ./dem_bench_bed.bed. Counters (one core):
+//   drft:   particle_steps_per_s = grains x steps / CPU time of the loop,
+//           wall_particle_steps_per_s = the same per wall-clock second;
+//   LAMMPS: particle_steps_per_s = per wall second of its "Loop time",
+//           cpu_particle_steps_per_s = per CPU second (Loop time x its "% CPU use").
+// On a shared machine compare CPU rates; wall rates depend on the load.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -79,12 +84,20 @@ void report(benchmark::State& state, double grains, double steps) {
       benchmark::Counter(grains * steps, benchmark::Counter::kIsRate);
 }
 
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
 void BM_DemSettledBed(benchmark::State& state) {
   const BenchSetup& s = setup();
   Simulation sim = make_simulation(s.bed, make_contact_law(s.contact), kDt);
   const int steps = 500;
+  const auto t0 = Clock::now();
   for (auto _ : state) sim.run_steps(steps);
+  const double wall = seconds_since(t0);
+  const double work = static_cast<double>(s.bed.grains.size()) * steps * static_cast<double>(state.iterations());
   report(state, static_cast<double>(s.bed.grains.size()), static_cast<double>(steps) * state.iterations());
+  state.counters["wall_particle_steps_per_s"] = work / wall;
+  state.counters["neighbor_builds"] = static_cast<double>(sim.neighbor_builds());
 }
 
 // Impact at Fr 24, 45 deg; trajectory sampled every 10 steps; a full frame
@@ -94,13 +107,16 @@ void BM_DemImpact(benchmark::State& state) {
   const ContactLaw law = make_contact_law(s.contact);
   const int frame_every = static_cast<int>(state.range(0));
   const fs::path dir = fs::temp_directory_path() / "drft_bench_dem_frames";
+  double wall = 0.0, builds = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     Simulation sim = make_simulation(s.bed, law, kDt);
     const int k = sim.add_disc(projectile(s.bed, 24.0, 45.0));
     FrameWriter fw{dir.string(), true, true, 0};
     std::vector<TrajectorySample> traj;
+    const std::size_t builds0 = sim.neighbor_builds();
     state.ResumeTiming();
+    const auto t0 = Clock::now();
     for (int step = 1; step <= kImpactSteps; ++step) {
       sim.step();
       if (step % 10 == 0) {
@@ -109,10 +125,15 @@ void BM_DemImpact(benchmark::State& state) {
       }
       if (frame_every > 0 && step % frame_every == 0) fw.write(sim);
     }
+    wall += seconds_since(t0);
+    builds += static_cast<double>(sim.neighbor_builds() - builds0);
     benchmark::DoNotOptimize(traj.data());
   }
   fs::remove_all(dir);
-  report(state, static_cast<double>(s.bed.grains.size()), static_cast<double>(kImpactSteps) * state.iterations());
+  const double n = static_cast<double>(s.bed.grains.size());
+  report(state, n, static_cast<double>(kImpactSteps) * state.iterations());
+  state.counters["wall_particle_steps_per_s"] = n * kImpactSteps * static_cast<double>(state.iterations()) / wall;
+  state.counters["neighbor_builds"] = builds / static_cast<double>(state.iterations());
 }
 
 // --- LAMMPS on the same bed ---------------------------------------------------
@@ -168,17 +189,25 @@ std::string write_lammps_case(const Bed& bed, const ContactParams& c, const Disc
   return (dir / "in.bench").string();
 }
 
-// Runs lmp in `dir`; returns the loop time [s] or < 0 when LAMMPS is unavailable.
-double run_lammps(const fs::path& dir) {
+struct LammpsTime {
+  double loop_s = -1.0;    // "Loop time of ..." [s], < 0 when LAMMPS is unavailable
+  double cpu_fraction = 1.0;  // "... % CPU use" / 100
+};
+
+// Runs lmp in `dir`.
+LammpsTime run_lammps(const fs::path& dir) {
   const std::string cmd = "cd " + dir.string() + " && lmp -in in.bench -log log.lammps > out.txt 2>&1";
-  if (std::system(cmd.c_str()) != 0) return -1.0;
+  LammpsTime out;
+  if (std::system(cmd.c_str()) != 0) return out;
   std::ifstream log(dir / "log.lammps");
   std::stringstream ss;
   ss << log.rdbuf();
   std::smatch m;
   const std::string text = ss.str();
-  if (!std::regex_search(text, m, std::regex("Loop time of ([0-9.eE+-]+) on 1 procs"))) return -1.0;
-  return std::stod(m[1]);
+  if (!std::regex_search(text, m, std::regex("Loop time of ([0-9.eE+-]+) on 1 procs"))) return out;
+  out.loop_s = std::stod(m[1]);
+  if (std::regex_search(text, m, std::regex("([0-9.]+)% CPU use"))) out.cpu_fraction = std::stod(m[1]) / 100.0;
+  return out;
 }
 
 void lammps_case(benchmark::State& state, bool impact) {
@@ -191,17 +220,20 @@ void lammps_case(benchmark::State& state, bool impact) {
   const fs::path dir = fs::temp_directory_path() / (impact ? "drft_bench_lammps_impact" : "drft_bench_lammps_bed");
   const int steps = impact ? kImpactSteps : 500;
   write_lammps_case(s.bed, s.contact, impact ? &d : nullptr, steps, impact ? static_cast<int>(state.range(0)) : 0, dir);
+  double cpu = 0.0;
   for (auto _ : state) {
-    const double t = run_lammps(dir);
-    if (t <= 0.0) {
+    const LammpsTime t = run_lammps(dir);
+    if (t.loop_s <= 0.0) {
       state.SkipWithError("LAMMPS run failed; see out.txt in the case directory");
       return;
     }
-    state.SetIterationTime(t);
+    state.SetIterationTime(t.loop_s);
+    cpu += t.loop_s * t.cpu_fraction;
   }
   fs::remove_all(dir);
-  report(state, static_cast<double>(s.bed.grains.size() + (impact ? 1 : 0)),
-         static_cast<double>(steps) * state.iterations());
+  const double n = static_cast<double>(s.bed.grains.size() + (impact ? 1 : 0));
+  report(state, n, static_cast<double>(steps) * state.iterations());
+  state.counters["cpu_particle_steps_per_s"] = n * steps * static_cast<double>(state.iterations()) / cpu;
 }
 
 void BM_LammpsSettledBed(benchmark::State& state) { lammps_case(state, false); }

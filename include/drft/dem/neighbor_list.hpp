@@ -1,16 +1,27 @@
 // Half Verlet list (each pair once, stored in the row of the lower index, rows
-// sorted by the partner index) built from a cell list, with a skin. The list
-// is rebuilt when some grain has moved more than half the skin since the last
-// build (HOOMD distanceCheck). Tangential and rolling spring history lives in
-// arrays parallel to the list and is carried across rebuilds by particle-id
-// pair (LAMMPS fix NEIGH_HISTORY semantics: a pair keeps its springs as long
-// as it stays in contact).
+// sorted by the partner index) built from a cell list, with per-grain skins.
+//
+// Every grain i gets an allowance a_i, the distance it may move before the
+// list must be rebuilt; a pair is listed when its centre distance at the build
+// is below r_i + r_j + a_i + a_j, and the list is rebuilt as soon as some grain
+// has moved more than its own allowance (so no contact can be missed: the gap
+// of an unlisted pair shrinks by at most a_i + a_j). The base allowance is half
+// the skin (HOOMD distanceCheck). With a horizon h > 0, a moving grain gets the
+// distance it is predicted to cover in h, |v| h + |F|/m h^2/2 (capped), so a
+// few fast ejecta no longer trigger a full rebuild every few steps; they carry
+// a longer row instead and are searched with a wider cell stencil.
+//
+// Tangential and rolling spring history lives in arrays parallel to the list
+// and is carried across rebuilds by particle-id pair with a merge of the sorted
+// rows (LAMMPS fix NEIGH_HISTORY semantics: a pair keeps its springs as long as
+// it stays in contact). Buffers are reused between builds.
 #pragma once
 
 #include <cstdint>
 #include <utility>
 #include <vector>
 
+#include "drft/dem/cell_grid.hpp"
 #include "drft/dem/particles.hpp"
 
 namespace drft::dem {
@@ -25,13 +36,22 @@ struct PairHistory {
 
 class NeighborList {
  public:
-  explicit NeighborList(double skin_m = 0.0) : skin_m_(skin_m) {}
+  // horizon_s <= 0: every grain has allowance skin/2 (the classic Verlet list).
+  explicit NeighborList(double skin_m = 0.0, double horizon_s = 0.0)
+      : skin_m_(skin_m), horizon_s_(horizon_s) {}
 
   double skin_m() const { return skin_m_; }
+  double horizon_s() const { return horizon_s_; }
   // Build from scratch, carrying over history of pairs present in the old list.
   void build(const Particles& p);
-  // True when some grain has moved more than skin/2 since the last build.
+  // True when some grain has moved more than its allowance since the last build.
   bool needs_rebuild(const Particles& p) const;
+  // Allowances of the last build (>= skin/2) and their maximum.
+  const std::vector<double>& allowance() const { return allowance_; }
+  double max_allowance() const { return max_allowance_; }
+  // Positions at the last build.
+  const std::vector<double>& x_ref() const { return x_ref_; }
+  const std::vector<double>& z_ref() const { return z_ref_; }
   std::size_t builds() const { return builds_; }
 
   // CSR rows: partners of i are neighbors()[row_start()[i] .. row_start()[i+1]).
@@ -39,15 +59,13 @@ class NeighborList {
   const std::vector<int>& neighbors() const { return neighbors_; }
   std::vector<double>& xi_t() { return xi_t_; }
   std::vector<double>& xi_roll() { return xi_roll_; }
+  // Pair constants beside the list: R_i R_j / (R_i + R_j) and m_i m_j / (m_i + m_j).
+  const std::vector<double>& r_eff() const { return r_eff_; }
+  const std::vector<double>& m_eff() const { return m_eff_; }
   std::size_t pair_count() const { return neighbors_.size(); }
 
   // Cell grid of the last build (used for intruder candidate searches).
-  struct Grid {
-    double x0 = 0.0, z0 = 0.0, cell = 1.0;
-    int nx = 0, nz = 0;
-    std::vector<int> cell_start;   // size nx*nz+1
-    std::vector<int> cell_items;   // particle ids, grouped by cell
-  };
+  using Grid = CellGrid;
   const Grid& grid() const { return grid_; }
 
   // History of pairs with a non-zero spring.
@@ -56,13 +74,25 @@ class NeighborList {
   void import_history(const std::vector<PairHistory>& h);
 
  private:
-  void build_grid(const Particles& p, double cell);
+  void compute_allowances(const Particles& p);
+  bool wide(std::size_t i) const { return allowance_[i] > 0.5 * skin_m_; }
+  void collect_wide_pairs(const Particles& p);
+  void build_rows(const Particles& p);
+  void carry_history();
+  void pair_constants(const Particles& p);
+
   double skin_m_;
+  double horizon_s_;
   std::size_t builds_ = 0;
   Grid grid_;
-  std::vector<int> row_start_{0};
-  std::vector<int> neighbors_;
-  std::vector<double> xi_t_, xi_roll_;
+  std::vector<double> allowance_;
+  double max_allowance_ = 0.0;
+  bool any_wide_ = false;
+  std::vector<std::pair<int, int>> wide_pairs_;  // (row, partner) of pairs with a wide grain
+  std::vector<int> row_start_{0}, new_start_;
+  std::vector<int> neighbors_, new_nb_;
+  std::vector<double> xi_t_, xi_roll_, new_xt_, new_xr_;
+  std::vector<double> r_eff_, m_eff_;
   std::vector<double> x_ref_, z_ref_;  // positions at the last build
 };
 

@@ -14,7 +14,9 @@
 #include "drft/dem/bodies.hpp"
 #include "drft/dem/contact_law.hpp"
 #include "drft/dem/neighbor_list.hpp"
+#include "drft/dem/pair_forces.hpp"
 #include "drft/dem/particles.hpp"
+#include "drft/dem/wall_contacts.hpp"
 #include "drft/dem/walls.hpp"
 
 namespace drft::dem {
@@ -23,14 +25,9 @@ struct SimulationOptions {
   double gravity_mps2 = 9.81;  // along +z
   double dt_s = 1e-5;
   double skin_m = 0.0;         // Verlet skin; <= 0 selects 0.3 * mean grain radius
-};
-
-// Grain-wall spring history (wall = WallId as int).
-struct WallHistory {
-  int i = 0;
-  int wall = 0;
-  double xi_t_m = 0.0;
-  double xi_roll_m = 0.0;
+  // Horizon of the speed-adaptive allowances [steps] (NeighborList); 0 = every
+  // grain may move skin/2 between rebuilds. Results do not depend on it.
+  double skin_horizon_steps = 25.0;
 };
 
 // Everything a restart needs besides positions and velocities.
@@ -87,6 +84,7 @@ class Simulation {
     std::vector<int> ids;
     std::vector<double> xi_t, xi_roll;
     double x_ref = 0.0, z_ref = 0.0;
+    double allowance = 0.0;  // distance the body may move before its candidates are refreshed
     std::size_t list_build = 0;
     double wall_xi_t[kWallCount] = {0.0, 0.0, 0.0};
   };
@@ -108,14 +106,20 @@ class Simulation {
   void wall_forces();
   void disc_forces(DiscEntry& d);
   void plate_forces(PlateEntry& p);
-  void rebuild_body(BodyNeighbors& nb, double x, double z, double reach, bool plate, const PlateBody* pl);
+  void rebuild_disc(DiscEntry& d);
+  void rebuild_plate(PlateEntry& p);
+  void rebuild_body(BodyNeighbors& nb, double x, double z, double vx, double vz, double reach,
+                    const PlateBody* pl);
+  void carry_body_history(BodyNeighbors& nb, std::vector<int>& ids);
 
   Particles grains_;
   ContactLaw law_;
   BoxWalls walls_;
   SimulationOptions options_;
   NeighborList nlist_;
-  std::vector<double> wall_xi_t_, wall_xi_roll_;  // [wall * N + i]
+  WallContacts wall_contacts_;
+  double rmax_ = 0.0;           // largest grain radius
+  std::vector<int> body_ids_;   // scratch for body candidate searches
   std::vector<DiscEntry> discs_;
   std::vector<PlateEntry> plates_;
   double time_s_ = 0.0;

@@ -1,0 +1,66 @@
+#include "drft/dem/pair_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pair_kernel.hpp"
+
+namespace drft::dem {
+
+PairForceStats add_pair_forces(const ContactLaw& law, NeighborList& list, double dt, Particles& p) {
+  const std::vector<int>& start = list.row_start();
+  const int* nb = list.neighbors().data();
+  const double* reff = list.r_eff().data();
+  const double* meff = list.m_eff().data();
+  double* xt = list.xi_t().data();
+  double* xr = list.xi_roll().data();
+  const double* x = p.x_m.data();
+  const double* z = p.z_m.data();
+  const double* rad = p.radius_m.data();
+  const double* vx = p.vx_mps.data();
+  const double* vz = p.vz_mps.data();
+  const double* w = p.omega_radps.data();
+  double* fx = p.fx_n.data();
+  double* fz = p.fz_n.data();
+  double* tq = p.torque_nm.data();
+  std::size_t contacts = 0;
+  double max_overlap = 0.0;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = x[i], zi = z[i], ri = rad[i];
+    double fxi = 0.0, fzi = 0.0, tqi = 0.0;
+    for (int k = start[i]; k < start[i + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const auto j = static_cast<std::size_t>(nb[kk]);
+      const double dx = xi - x[j], dz = zi - z[j];
+      const double rsum = ri + rad[j];
+      const double r2 = dx * dx + dz * dz;
+      if (r2 >= rsum * rsum) {
+        if (xt[kk] != 0.0) xt[kk] = 0.0;  // a store only when a contact has just opened
+        if (xr[kk] != 0.0) xr[kk] = 0.0;
+        continue;
+      }
+      const double r = std::sqrt(r2);
+      const double inv_r = 1.0 / r;
+      const double nx = dx * inv_r, nz = dz * inv_r;
+      const double delta = rsum - r;
+      const double r_eff = reff[kk];
+      const detail::PairResult c = detail::contact(law, nx, nz, delta, r_eff, meff[kk], vx[i] - vx[j], vz[i] - vz[j],
+                                                   ri * w[i] + rad[j] * w[j], w[i] - w[j], dt, xt[kk], xr[kk]);
+      fxi += c.fx;
+      fzi += c.fz;
+      fx[j] -= c.fx;
+      fz[j] -= c.fz;
+      tqi += -(ri - 0.5 * delta) * c.ft + r_eff * c.froll;
+      tq[j] += -(rad[j] - 0.5 * delta) * c.ft - r_eff * c.froll;
+      ++contacts;
+      max_overlap = std::max(max_overlap, delta);
+    }
+    fx[i] += fxi;
+    fz[i] += fzi;
+    tq[i] += tqi;
+  }
+  return {contacts, max_overlap};
+}
+
+}  // namespace drft::dem
