@@ -6,6 +6,8 @@
 #include <mutex>
 #include <thread>
 
+#include "drft/common/interrupt.hpp"
+
 namespace drft {
 
 MapRow evaluate_isolated(const CaseEvaluator& evaluator, const MapCase& c) {
@@ -25,12 +27,14 @@ ThreadRunner::ThreadRunner(const EvaluatorFactory& factory, std::size_t threads)
 }
 
 std::vector<MapRow> ThreadRunner::run(const std::vector<MapCase>& cases, const RowCallback& on_row) {
+  const InterruptScope on_sigint;  // SIGINT/SIGTERM while solving: stop cleanly (interrupt.hpp)
   std::vector<MapRow> rows(cases.size());
   std::atomic<std::size_t> next{0};
   std::mutex report_mutex;
   std::exception_ptr report_error;  // a failing on_row (e.g. a full disk) stops the batch
   auto work = [&](const CaseEvaluator& evaluator) {
     for (std::size_t k = next++; k < cases.size(); k = next++) {
+      if (interrupted()) return;  // SIGINT/SIGTERM: take no new case; run() throws below (interrupt.hpp)
       rows[k] = evaluate_isolated(evaluator, cases[k]);
       if (!on_row) continue;
       std::lock_guard<std::mutex> lock(report_mutex);
@@ -48,6 +52,7 @@ std::vector<MapRow> ThreadRunner::run(const std::vector<MapCase>& cases, const R
   if (n <= 1) {
     if (!cases.empty()) work(evaluators_.front());
     if (report_error) std::rethrow_exception(report_error);
+    throw_if_interrupted("finished cases are in the checkpoint; rerun with --resume");  // interrupt.hpp
     return rows;
   }
   std::vector<std::thread> pool;
@@ -55,6 +60,7 @@ std::vector<MapRow> ThreadRunner::run(const std::vector<MapCase>& cases, const R
   for (std::size_t w = 0; w < n; ++w) pool.emplace_back(work, std::cref(evaluators_[w]));
   for (auto& t : pool) t.join();
   if (report_error) std::rethrow_exception(report_error);
+  throw_if_interrupted("finished cases are in the checkpoint; rerun with --resume");  // interrupt.hpp
   return rows;
 }
 
