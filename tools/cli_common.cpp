@@ -5,6 +5,7 @@
 
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
+#include "drft/common/interrupt.hpp"
 #include "drft/common/progress.hpp"
 
 namespace drft::cli {
@@ -33,6 +34,9 @@ int guarded(const std::function<int()>& body) {
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitUsage;
+  } catch (const InterruptedError& e) {  // SIGINT / SIGTERM seen by a worker loop (interrupt.hpp)
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitInterrupted;
   } catch (const Error& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitRuntime;
