@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
+#include "drft/common/interrupt.hpp"
 #include "drft/common/metadata.hpp"
 #include "drft/common/progress.hpp"
 #include "drft/common/units.hpp"
@@ -27,9 +28,11 @@ constexpr std::size_t kProgressTicks = 1000;
 
 std::string config_dir(const JobOptions& o) { return std::filesystem::path(o.config).parent_path().string(); }
 
-// A ProgressFn drawing a Progress bar over a known bound.
+// A ProgressFn drawing a Progress bar over a known bound. The DEM loops call it every
+// 1000 steps (or settle check), so it is also where SIGINT/SIGTERM stops them (interrupt.hpp).
 ProgressFn progress_fn(Progress& bar) {
   return [&bar](double done, double total) {
+    throw_if_interrupted("DEM run stopped; no summary written");
     if (total > 0.0) bar.update(static_cast<std::size_t>(std::min(1.0, done / total) * kProgressTicks));
   };
 }
@@ -235,7 +238,10 @@ void add_job(CLI::App& parent, const char* name, const char* help, const char* f
   CLI::App* cmd = parent.add_subcommand(name, help);
   cmd->footer(footer);
   add_job_options(*cmd, *opts, std::string("out/dem_") + name);
-  cmd->callback([opts, body, &exit_code]() { exit_code = guarded([&] { return body(*opts); }); });
+  cmd->callback([opts, body, &exit_code]() {
+    const InterruptScope on_sigint;  // SIGINT/SIGTERM stop the run cleanly (interrupt.hpp)
+    exit_code = guarded([&] { return body(*opts); });
+  });
 }
 
 }  // namespace
