@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Install dependencies, build, and run every test (ctest).
 #   tools/test.sh              Release build in build/, full suite (MPI build included)
-#   tools/test.sh --sanitize   ASan + UBSan build in build-sanitize/, full suite
+#   tools/test.sh --sanitize   ASan + UBSan build in build-sanitize/, full suite (halt on the first
+#                              error; tests labelled sanitize_skip, the benchmark-scale DEM runs, are left out)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/install-deps.sh"
@@ -10,7 +11,7 @@ mode="release"
 for a in "$@"; do
   case "$a" in
     --sanitize) mode="sanitize" ;;
-    -h|--help) sed -n '2,4p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option $a" >&2; exit 2 ;;
   esac
 done
@@ -24,4 +25,11 @@ else
   "$root/tools/build.sh" -DDRFT_WITH_MPI=ON
 fi
 cd "$DRFT_BUILD_DIR"
-ctest --output-on-failure -j "$(nproc)" --timeout 600
+if [ "$mode" = "sanitize" ]; then
+  # Any report fails the test: ASan aborts, UBSan halts (-fno-sanitize-recover), LSan checks leaks.
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+  ctest --output-on-failure -j "$(nproc)" --timeout 900 -LE sanitize_skip
+else
+  ctest --output-on-failure -j "$(nproc)" --timeout 600
+fi

@@ -1,0 +1,171 @@
+// SIGINT during `drft map` stops cleanly (exit 130, checkpoint kept, no half-written output) and
+// `--resume` finishes with the same files as an uninterrupted run; SIGINT during `drft dem impact`
+// stops cleanly too (exit 130, no summary, no temporary file).
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "drft/common/interrupt.hpp"
+#include "map_cli_util.hpp"
+
+namespace drft {
+namespace {
+
+namespace fs = std::filesystem;
+
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, 2);
+      ::dup2(fd, 1);
+    }
+    std::string bin = DRFT_BINARY;
+    std::vector<std::string> copy = args;
+    std::vector<char*> argv{bin.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(bin.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+std::size_t checkpoint_rows(const std::string& path) {
+  const std::size_t n = test::count_lines(test::slurp(path));
+  return n > 0 ? n - 1 : 0;  // header line
+}
+
+// waitpid with a deadline; SIGKILL and fail when it passes.
+int wait_exit(pid_t pid, int timeout_s) {
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      ADD_FAILURE() << "no exit within " << timeout_s << " s after SIGINT";
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void expect_no_temporaries(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+}
+
+TEST(Interrupt, SigintStopsTheMapKeepsTheCheckpointAndResumeFinishesIt) {
+  const std::string dir = test::scratch_dir("interrupt");
+  const nlohmann::json config = test::small_map_config(12, 10);  // 240 cases
+  const std::string cfg = test::write_config(dir, config);
+  const auto clean = test::run_drft("map " + cfg + " -o " + dir + "/clean --threads 2 -q", dir);
+  ASSERT_EQ(clean.code, 0) << clean.err;
+
+  // Slow every case down (test-only hook) so the signal lands mid-map.
+  const std::string out = dir + "/interrupted";
+  const pid_t pid = spawn({"map", cfg, "-o", out, "--threads", "2", "-q", "--set", "map.debug.delay_ms=20"},
+                          dir + "/interrupted.log");
+  ASSERT_GT(pid, 0);
+  const std::string checkpoint = out + "/map.checkpoint";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (checkpoint_rows(checkpoint) < 40 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  const int code = wait_exit(pid, 60);
+  const std::string log = test::slurp(dir + "/interrupted.log");
+  ASSERT_EQ(code, kExitInterrupted) << log;
+  EXPECT_NE(log.find("interrupted by SIGINT"), std::string::npos) << log;
+  EXPECT_NE(log.find("--resume"), std::string::npos) << log;
+  const std::size_t kept = checkpoint_rows(checkpoint);
+  EXPECT_GE(kept, 40u);
+  EXPECT_LT(kept, 240u);
+  for (const char* f : {"map.csv", "map.json", "map.png", "map.svg"}) {
+    EXPECT_FALSE(fs::exists(out + "/" + f)) << f << " written by an interrupted map";
+  }
+  expect_no_temporaries(out);
+  // Every checkpoint line is complete: a clean stop, not a kill mid-write.
+  const std::string text = test::slurp(checkpoint);
+  EXPECT_EQ(text.back(), '\n');
+
+  const auto resumed = test::run_drft("map " + cfg + " -o " + out + " --threads 2 --resume -q", dir);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(test::slurp(out + "/map.csv"), test::slurp(dir + "/clean/map.csv"));
+  EXPECT_EQ(test::slurp(out + "/map.png"), test::slurp(dir + "/clean/map.png"));
+  const auto j = nlohmann::json::parse(test::slurp(out + "/map.json"));
+  const auto jc = nlohmann::json::parse(test::slurp(dir + "/clean/map.json"));
+  EXPECT_EQ(j["counts"]["impacts_from_checkpoint"].get<std::size_t>(), kept);
+  EXPECT_EQ(j["counts"]["impacts_from_checkpoint"].get<std::size_t>() +
+                j["counts"]["impacts_solved_this_run"].get<std::size_t>(),
+            240u);
+  EXPECT_EQ(j["gravities"], jc["gravities"]);
+  EXPECT_FALSE(fs::exists(checkpoint));
+  expect_no_temporaries(out);
+}
+
+TEST(Interrupt, SigintStopsADemImpactWithoutPartialOutputs) {
+  const std::string dir = test::scratch_dir("interrupt_dem");
+  const std::string src = DRFT_SOURCE_DIR;
+  nlohmann::json cfg = nlohmann::json::parse(test::slurp(src + "/data/configs/dem_impact.json"));
+  cfg["bed"] = src + "/data/beds/dem_small.bed";
+  cfg["output"]["frames"] = "none";
+  // Never at rest, no ricochet, no time limit in reach: the signal always lands mid-run.
+  cfg["outcome"]["t_max_scaled"] = 1e5;
+  cfg["outcome"]["rest_speed_scaled"] = 1e-9;
+  cfg["outcome"]["rest_dwell_scaled"] = 1e3;
+  cfg["launch"]["froude"] = 2;
+  cfg["launch"]["angle_deg"] = 90;
+  const std::string path = test::write_config(dir, cfg);
+  const std::string out = dir + "/out";
+  const pid_t pid = spawn({"dem", "impact", path, "-o", out, "-q"}, dir + "/dem.log");
+  ASSERT_GT(pid, 0);
+  // Wait until the bed is loaded and the run has started (the output directory appears just before).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(out) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  const int code = wait_exit(pid, 60);
+  const std::string log = test::slurp(dir + "/dem.log");
+  ASSERT_EQ(code, kExitInterrupted) << log;
+  EXPECT_NE(log.find("interrupted by SIGINT"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+  EXPECT_FALSE(fs::exists(out + "/trajectory.csv"));
+  expect_no_temporaries(out);
+}
+
+TEST(Interrupt, FlagAndScope) {
+  clear_interrupt();
+  EXPECT_FALSE(interrupted());
+  EXPECT_NO_THROW(throw_if_interrupted("x"));
+  {
+    const InterruptScope scope;
+    ASSERT_EQ(::raise(SIGINT), 0);  // handled: sets the flag, the test keeps running
+    EXPECT_TRUE(interrupted());
+    EXPECT_EQ(interrupt_signal(), SIGINT);
+    EXPECT_THROW(throw_if_interrupted("map"), InterruptedError);
+  }
+  clear_interrupt();
+  request_interrupt();
+  EXPECT_TRUE(interrupted());
+  clear_interrupt();
+  EXPECT_FALSE(interrupted());
+}
+
+}  // namespace
+}  // namespace drft
