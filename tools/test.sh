@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Install dependencies, build, and run every test (ctest).
 #   tools/test.sh              Release build in build/, full suite (MPI build included)
-#   tools/test.sh --sanitize   ASan + UBSan build in build-sanitize/, full suite (halt on the first
-#                              error; tests labelled sanitize_skip, the benchmark-scale DEM runs, are left out)
+#   tools/test.sh --sanitize   ASan + UBSan build in build-sanitize/, full suite, halt on the first
+#                              error (a test labelled sanitize_skip would be left out; none is today)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/install-deps.sh"
