@@ -102,6 +102,36 @@ struct ProgressSink {
   }
 };
 
+// Everything rank 0 writes while the map runs: the streamed csv, the checkpoint, progress.
+struct MapWriters {
+  std::unique_ptr<CheckpointWriter> checkpoint;
+  std::unique_ptr<MapCsvWriter> csv;
+  ProgressSink progress;
+
+  MapSinks sinks() {
+    MapSinks s;
+    if (csv) {
+      s.csv_row = [this](const MapCase& c, const MapRow& r) { csv->row(c, r); };
+      s.finished = [this](const MapCase& c, const MapRow& r) {
+        checkpoint->append(c.cell, r);
+        progress.advance();
+      };
+    }
+    s.batch_started = [this](const std::string& label, std::size_t n) { progress.start(label, n); };
+    return s;
+  }
+};
+
+void write_final_outputs(const MapCliOptions& o, const MapSpec& spec, const MapGrid& grid, const MapResult& result,
+                         const MapStats& stats, const MapRunInfo& info) {
+  write_file_atomic(out_path(o, "map.json"), map_summary_json(spec, grid, result, stats, info).dump(2) + "\n");
+  if (!o.pictures) return;
+  MapPicture pic{&grid, &result.codes, {}, heading(spec, grid, stats)};
+  for (std::size_t g = 0; g < grid.n_gravity(); ++g) pic.panel_titles.push_back(panel_title(spec, g));
+  write_map_png(out_path(o, "map.png"), pic);
+  write_map_svg(out_path(o, "map.svg"), pic);
+}
+
 int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   const bool writer = mpi.rank() == 0;
   const nlohmann::json root = load_config(o.job);
@@ -119,47 +149,26 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   RowStore resumed;
   if (o.resume) resumed = read_checkpoint(checkpoint_path, fingerprint, grid.size());
 
-  std::unique_ptr<CheckpointWriter> checkpoint;
-  std::unique_ptr<MapCsvWriter> csv;
+  MapWriters out;
+  out.progress.enabled = writer && progress_enabled(o.job);
   if (writer) {
-    checkpoint = std::make_unique<CheckpointWriter>(checkpoint_path, fingerprint, o.resume ? &resumed : nullptr);
-    csv = std::make_unique<MapCsvWriter>(out_path(o, "map.csv"), spec.base.projectile.radius_m);
+    out.checkpoint = std::make_unique<CheckpointWriter>(checkpoint_path, fingerprint, o.resume ? &resumed : nullptr);
+    out.csv = std::make_unique<MapCsvWriter>(out_path(o, "map.csv"), spec.base.projectile.radius_m);
   }
-  ProgressSink progress;
-  progress.enabled = writer && progress_enabled(o.job);
-
   const EvaluatorFactory factory = with_debug_hooks(impact_evaluator_factory(spec), spec.debug);
-  std::unique_ptr<CaseRunner> runner =
-      make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads), mpi);
-
-  MapSinks sinks;
-  if (writer) {
-    sinks.csv_row = [&](const MapCase& c, const MapRow& r) { csv->row(c, r); };
-    sinks.finished = [&](const MapCase& c, const MapRow& r) {
-      checkpoint->append(c.cell, r);
-      progress.advance();
-    };
-  }
-  sinks.batch_started = [&](const std::string& label, std::size_t n) { progress.start(label, n); };
+  std::unique_ptr<CaseRunner> runner = make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads), mpi);
 
   MapBuildOptions build;
   build.refine = spec.refine;
   build.resumed = o.resume ? &resumed : nullptr;
-  const MapResult result = build_map(grid, build, *runner, sinks);
-  if (progress.bar) progress.bar->finish();
-  const MapStats stats = compute_map_stats(grid, result.codes);
+  const MapResult result = build_map(grid, build, *runner, out.sinks());
+  if (out.progress.bar) out.progress.bar->finish();
   if (!writer) return kExitOk;
 
-  csv->commit();
-  MapRunInfo info{threads, static_cast<std::size_t>(mpi.size()), o.resume};
-  write_file_atomic(out_path(o, "map.json"), map_summary_json(spec, grid, result, stats, info).dump(2) + "\n");
-  if (o.pictures) {
-    MapPicture pic{&grid, &result.codes, {}, heading(spec, grid, stats)};
-    for (std::size_t g = 0; g < grid.n_gravity(); ++g) pic.panel_titles.push_back(panel_title(spec, g));
-    write_map_png(out_path(o, "map.png"), pic);
-    write_map_svg(out_path(o, "map.svg"), pic);
-  }
-  checkpoint->remove();
+  const MapStats stats = compute_map_stats(grid, result.codes);
+  out.csv->commit();
+  write_final_outputs(o, spec, grid, result, stats, MapRunInfo{threads, static_cast<std::size_t>(mpi.size()), o.resume});
+  out.checkpoint->remove();
   if (!o.job.quiet) print_summary(spec, grid, result, stats, o);
   return kExitOk;
 }
