@@ -113,6 +113,7 @@ std::vector<std::string> files_under(const std::string& dir) {
   std::vector<std::string> out;
   std::error_code ec;
   if (!fs::exists(dir, ec)) return out;
+  if (!fs::is_directory(dir, ec)) return {"."};  // an output file (calibrate's -o) written in place
   for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
     if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir).string());
   }
@@ -150,7 +151,10 @@ TEST_P(BadInput, ExitsTwoNamesPathAndRuleWritesNothing) {
   std::vector<std::string> args = c.command;
   args.push_back(kCorpusDir + "/" + c.config);
   args.insert(args.end(), {"-o", out, "-q"});
-  args.insert(args.end(), c.args.begin(), c.args.end());
+  for (std::string a : c.args) {  // "{out}" stands for the output path (calibrate: --work {out}/work)
+    for (std::size_t p = a.find("{out}"); p != std::string::npos; p = a.find("{out}")) a.replace(p, 5, out);
+    args.push_back(a);
+  }
   const Exit e = run_cli(args, work);
 
   ASSERT_FALSE(e.timed_out) << c.name << ": no exit within the time limit\n" << e.err;
@@ -193,7 +197,7 @@ TEST(BadInputCorpus, ManifestCoversEveryCommandWithEnoughCases) {
       EXPECT_TRUE(fs::is_regular_file(kCorpusDir + "/" + c.config)) << c.name << ": " << c.config;
     }
   }
-  for (const char* cmd : {"run", "map", "dem bed", "dem impact", "dem intrude"}) {
+  for (const char* cmd : {"run", "map", "dem bed", "dem impact", "dem intrude", "calibrate"}) {
     EXPECT_TRUE(commands.count(cmd)) << "no bad-input case for drft " << cmd;
   }
   std::size_t files = 0;
