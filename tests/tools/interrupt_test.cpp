@@ -1,6 +1,6 @@
 // SIGINT during `drft map` stops cleanly (exit 130, checkpoint kept, no half-written output) and
 // `--resume` finishes with the same files as an uninterrupted run; SIGINT during `drft dem impact`
-// stops cleanly too (exit 130, no summary, no temporary file).
+// stops cleanly too (exit 130, no summary, no temporary file): `drft dem intrude` here.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -117,21 +117,17 @@ TEST(Interrupt, SigintStopsTheMapKeepsTheCheckpointAndResumeFinishesIt) {
   expect_no_temporaries(out);
 }
 
-TEST(Interrupt, SigintStopsADemImpactWithoutPartialOutputs) {
+TEST(Interrupt, SigintStopsADemIntrusionWithoutPartialOutputs) {
   const std::string dir = test::scratch_dir("interrupt_dem");
   const std::string src = DRFT_SOURCE_DIR;
-  nlohmann::json cfg = nlohmann::json::parse(test::slurp(src + "/data/configs/dem_impact.json"));
+  nlohmann::json cfg = nlohmann::json::parse(test::slurp(src + "/data/configs/dem_intrude.json"));
   cfg["bed"] = src + "/data/beds/dem_small.bed";
-  cfg["output"]["frames"] = "none";
-  // Never at rest, no ricochet, no time limit in reach: the signal always lands mid-run.
-  cfg["outcome"]["t_max_scaled"] = 1e5;
-  cfg["outcome"]["rest_speed_scaled"] = 1e-9;
-  cfg["outcome"]["rest_dwell_scaled"] = 1e3;
-  cfg["launch"]["froude"] = 2;
-  cfg["launch"]["angle_deg"] = 90;
+  // A slow, long push (a fixed number of steps, several seconds of wall time): the signal lands mid-run.
+  cfg["plate"]["speed_mps"] = 0.01;
+  cfg["plate"]["travel_m"] = 0.03;
   const std::string path = test::write_config(dir, cfg);
   const std::string out = dir + "/out";
-  const pid_t pid = spawn({"dem", "impact", path, "-o", out, "-q"}, dir + "/dem.log");
+  const pid_t pid = spawn({"dem", "intrude", path, "-o", out, "-q"}, dir + "/dem.log");
   ASSERT_GT(pid, 0);
   // Wait until the bed is loaded and the run has started (the output directory appears just before).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -145,7 +141,7 @@ TEST(Interrupt, SigintStopsADemImpactWithoutPartialOutputs) {
   ASSERT_EQ(code, kExitInterrupted) << log;
   EXPECT_NE(log.find("interrupted by SIGINT"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out + "/summary.json"));
-  EXPECT_FALSE(fs::exists(out + "/trajectory.csv"));
+  EXPECT_FALSE(fs::exists(out + "/force_log.csv"));
   expect_no_temporaries(out);
 }
 
