@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "drft/common/error.hpp"
 #include "drft/dem/calibration.hpp"
 
 namespace {
