@@ -8,3 +8,6 @@ else()
   add_library(drft_dem INTERFACE)
   target_link_libraries(drft_dem INTERFACE drft_common)
 endif()
+# The contact kernels take sqrt of non-negative numbers only: no errno branch
+# after each sqrtsd (results are unchanged, only errno handling is dropped).
+set_source_files_properties(pair_forces.cpp wall_contacts.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
