@@ -108,7 +108,7 @@ class Rk4Stepper : public ContactStepper {
     ode_.roots(t_, y_.data(), g0);
     // Fixed steps regardless of tout (output never changes the step sequence);
     // returns at the first step end at or after tout.
-    while (t_ < tout - 1e-12) {
+    while (t_ < tout) {
       const double h = dt_;
       std::array<double, kStateSize> y1;
       step(y_.data(), h, y1.data());

@@ -1,6 +1,8 @@
 #include "drft/solver/cvode_integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -47,6 +49,7 @@ struct CvodeIntegrator::Impl {
   CvodeOptions opt;
   bool initialised = false;
   CvodeStats totals;         // counters of finished segments (before the last reset)
+  long jac_rhs_evals = 0;    // RHS evaluations made by jac_cb (all segments)
   long budget_base = 0;      // total steps when the step budget was restarted
   std::exception_ptr error;  // exception thrown inside a callback
 
@@ -59,6 +62,37 @@ struct CvodeIntegrator::Impl {
       if (rc != 0) return rc;
       for (int i = 0; i < self->n; ++i) {
         if (!std::isfinite(dd[i])) return 1;  // recoverable: CVODE retries with a smaller step
+      }
+      return 0;
+    } catch (...) {
+      self->error = std::current_exception();
+      return -1;
+    }
+  }
+  // Dense difference-quotient Jacobian with increments signed like the component
+  // (copysign), so that a mirrored state (odd components negated, signed zeros
+  // included) gets exactly the mirrored Jacobian; CVODE's built-in quotient always
+  // steps up, which breaks the bitwise mirror symmetry of the solution.
+  static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data, N_Vector tmp1,
+                    N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      const int n = self->n;
+      double* yy = N_VGetArrayPointer(y);
+      const double* f0 = N_VGetArrayPointer(fy);
+      double* f1 = N_VGetArrayPointer(tmp1);
+      const double srur = std::sqrt(2.220446049250313e-16);
+      for (int j = 0; j < n; ++j) {
+        const double saved = yy[j];
+        const double inc = std::copysign(srur * std::max(std::fabs(saved), self->opt.jacobian_scale), saved);
+        yy[j] = saved + inc;
+        const double h = yy[j] - saved;  // the increment actually applied
+        const int rc = self->system->rhs(t, yy, f1);
+        ++self->jac_rhs_evals;
+        yy[j] = saved;
+        if (rc != 0) return rc;
+        double* col = SUNDenseMatrix_Column(J, j);
+        for (int i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) / h;
       }
       return 0;
     } catch (...) {
@@ -132,6 +166,7 @@ void CvodeIntegrator::reset(double t0, const double* y0) {
       m.A.reset(check_ptr(SUNDenseMatrix(m.n, m.n, m.ctx.get()), "SUNDenseMatrix"));
       m.LS.reset(check_ptr(SUNLinSol_Dense(m.y.get(), m.A.get(), m.ctx.get()), "SUNLinSol_Dense"));
       check(CVodeSetLinearSolver(mem, m.LS.get(), m.A.get()), "CVodeSetLinearSolver");
+      check(CVodeSetJacFn(mem, &Impl::jac_cb), "CVodeSetJacFn");
     } else {
       m.NLS.reset(check_ptr(SUNNonlinSol_FixedPoint(m.y.get(), 0, m.ctx.get()), "SUNNonlinSol_FixedPoint"));
       check(CVodeSetNonlinearSolver(mem, m.NLS.get()), "CVodeSetNonlinearSolver");
@@ -201,6 +236,7 @@ void CvodeIntegrator::restart_step_budget() { impl_->budget_base = impl_->totals
 
 CvodeStats CvodeIntegrator::stats() const {
   CvodeStats s = impl_->totals;
+  s.lin_rhs_evals += impl_->jac_rhs_evals;
   const CvodeStats c = impl_->current();
   s.steps += c.steps;
   s.rhs_evals += c.rhs_evals;

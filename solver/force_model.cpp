@@ -109,7 +109,7 @@ Resultant DrftForceModel::resultant(const ScaledState& s) const {
   // Evaluate in the canonical frame moving toward +x and mirror back, so that the
   // force is exactly (bitwise) mirror-symmetric: x -> -x, vx -> -vx, omega -> -omega,
   // phi -> -phi (the polygon's vertex set is mirror-symmetric for even N).
-  if (s.vx < 0) {
+  if (std::signbit(s.vx)) {
     ScaledState m = s;
     m.x = -s.x;
     m.vx = -s.vx;

@@ -73,11 +73,15 @@ struct Run {
 
 ScaledState launch_state(const LaunchSpec& l) {
   ScaledState s;
-  s.x = 0;
+  // A launch toward -x (direction -1) is the exact mirror image: odd components are
+  // negated, signed zeros included.
+  const double dir = l.direction < 0 ? -1.0 : 1.0;
+  s.x = dir * 0.0;
+  s.phi = dir * 0.0;
   s.z = -1.0 - l.height_over_radius;
-  s.vx = l.direction * l.froude * std::cos(l.angle_rad);
+  s.vx = dir * l.froude * std::cos(l.angle_rad);
   s.vz = l.froude * std::sin(l.angle_rad);
-  s.omega = l.spin_scaled;
+  s.omega = dir * l.spin_scaled;
   return s;
 }
 

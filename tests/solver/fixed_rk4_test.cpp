@@ -72,3 +72,27 @@ TEST(FixedRk4, FineStepArcAgreesWithBdf) {
 
 }  // namespace
 }  // namespace drft
+
+namespace drft {
+namespace {
+
+TEST(FixedRk4, OutputSamplingNeverChangesTheStepsOrStalls) {
+  // Regression: a sample time within round-off of a step end used to make the fixed-step
+  // loop return without stepping, forever. Sampling must not alter the step sequence either:
+  // the same max depth and step count with output off, coarse and fine.
+  ImpactSpec s = base(24.87, 70);
+  s.solver.method = SolverMethod::FixedRk4;
+  s.solver.integration.mode = IntegrationMode::Polygon;
+  const ImpactResult off = run_impact(s);
+  for (double every : {0.1, 0.001, 3.49e-4}) {
+    s.output.trajectory = true;
+    s.output.sample_every_scaled = every;
+    const ImpactResult on = run_impact(s);
+    EXPECT_EQ(on.stats.steps, off.stats.steps) << every;
+    EXPECT_EQ(on.max_depth_over_radius, off.max_depth_over_radius) << every;
+    EXPECT_LT(on.trajectory.size(), 2.0 * on.end_time_scaled / every + 1000) << every;
+  }
+}
+
+}  // namespace
+}  // namespace drft

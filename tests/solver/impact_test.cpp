@@ -151,10 +151,14 @@ TEST(ImpactSymmetry, MirrorLaunchMirrorsTrajectoryWithinIntegratorTolerance) {
 }
 
 TEST(ImpactSymmetry, MirrorLaunchMirrorsTrajectoryTo1e9) {
-  // The force model evaluates every state in the canonical (+x) frame, so the mirrored
-  // run is the exact image of the original (negation commutes with IEEE rounding).
+  // The force model evaluates every state in the canonical (+x) frame, so it is exactly
+  // mirror-symmetric, and with Adams (no Newton linear algebra) the mirrored run is the
+  // exact image of the original (negation commutes with IEEE rounding). BDF's dense linear
+  // algebra in SUNDIALS 6.4 leaves ~1e-18 differences that grow to the tolerance level,
+  // covered by the test above.
   for (IntegrationMode mode : {IntegrationMode::Arc, IntegrationMode::Polygon}) {
     ImpactSpec spec = base_spec();
+    spec.solver.method = SolverMethod::Adams;
     spec.solver.integration.mode = mode;
     for (const auto& c : kMirrorCases) {
       const MirrorCheck m = mirror_pair(spec, c.first, c.second);

@@ -25,10 +25,13 @@ struct CvodeOptions {
   long max_steps = 50000;   // total internal steps before failure
   double max_step = 0.0;    // 0 = unlimited
   double initial_step = 0.0;  // first step after each reset; 0 = CVODE's own estimate
+  double jacobian_scale = 1e-2;  // difference-quotient increment: sqrt(eps) * max(|y_j|, this)
 };
 
 struct CvodeStats {
-  long steps = 0, rhs_evals = 0, lin_rhs_evals = 0, root_evals = 0, jac_evals = 0;
+  long steps = 0, rhs_evals = 0;
+  long lin_rhs_evals = 0;  // RHS evaluations for difference-quotient Jacobians
+  long root_evals = 0, jac_evals = 0;
   long error_test_fails = 0, nonlinear_fails = 0, reinits = 0;
 };
 

@@ -44,7 +44,7 @@ struct LaunchSpec {
   double angle_rad = 0.7853981633974483;  // below the horizontal, (0, pi/2]
   double height_over_radius = 0.0;   // lowest point above the surface at t = 0, / R
   double spin_scaled = 0.0;          // omega0 * sqrt(R/g)
-  int direction = +1;                // +1 launch toward +x, -1 toward -x (mirror tests)
+  int direction = +1;                // +1 launch toward +x, -1 the mirror image (toward -x, spin negated)
 };
 
 struct OutputOptions {
