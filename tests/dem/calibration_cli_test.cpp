@@ -123,7 +123,7 @@ TEST(CalibrationConfig, BadValuesExitTwoNamingTheJsonPath) {
       {"--set grid.gamma_deg=[0,120]", "grid.gamma_deg[1]"},
       {"--set bed.grains.count=0", "bed.grains.count"},
       {"--set plate.speeed=1", "plate.speeed"},
-      {"--set checks.gravity.points_deg=[[0]]", "checks.gravity.points_deg[0]"},
+      {"--set 'checks.gravity={\"points_deg\":[[0]]}'", "checks.gravity.points_deg[0]"},
       {"--set lambda.froude=[]", "lambda.froude"},
       {"--set plate.horizontal_skip_m=1", "plate.horizontal_skip_m"},
   };
