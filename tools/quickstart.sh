@@ -11,9 +11,10 @@ out="${DRFT_OUT:-$root/out/quickstart}"
 cd "$root"
 
 echo
-echo "== Single impacts: 45 deg, Fr 24.87 (data/configs/paper_example.json) =="
+echo "== Single impacts: 45 deg, Fr 24.87 (data/configs/paper_example.json, medium data/media/paper_fit.json) =="
 for g in earth moon bennu; do
-  "$drft" run data/configs/paper_example.json -o "$out/paper_example_$g" --set gravity=$g --quiet
+  "$drft" run data/configs/paper_example.json -o "$out/paper_example_$g" --set gravity=$g \
+    --set medium=paper_fit --quiet
   python3 - "$out/paper_example_$g/summary.json" "$g" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
