@@ -27,7 +27,7 @@ struct SimulationOptions {
   double skin_m = 0.0;         // Verlet skin; <= 0 selects 0.3 * mean grain radius
   // Horizon of the speed-adaptive allowances [steps] (NeighborList); 0 = every
   // grain may move skin/2 between rebuilds. Results do not depend on it.
-  double skin_horizon_steps = 25.0;
+  double skin_horizon_steps = 50.0;
 };
 
 // Everything a restart needs besides positions and velocities.
