@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cairo_handles.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
@@ -15,14 +16,8 @@ namespace drft::cli::calibrate {
 
 namespace {
 
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+using Surface = CairoSurface;
+using Context = CairoContext;
 
 cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);

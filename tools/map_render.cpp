@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cairo_handles.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
@@ -17,14 +18,8 @@ namespace {
 constexpr double kPanelW = 440, kPanelH = 400;            // plot area [px]
 constexpr double kLeft = 78, kRight = 26, kTop = 70, kBottom = 110;
 
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+using Surface = CairoSurface;
+using Context = CairoContext;
 
 // Axis mapping: grid point k of n is the centre of the k-th of n equal bands.
 struct AxisMap {
