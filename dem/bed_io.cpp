@@ -306,6 +306,13 @@ Bed import_bed(const std::string& path, const ImportOptions& opt) {
     xmax = std::max(xmax, g.x + g.radius);
     zmax = std::max(zmax, -g.y + g.radius);
   }
+  // Corrupt coordinates (found by fuzzing: x = 9.7e13 m) would make the surface bins and cell
+  // grids unbounded: a bed spans at most 1e5 of its largest grain diameters.
+  double zmin = 1e300, rmax = 0.0;
+  for (const RawGrain& g : raw) zmin = std::min(zmin, -g.y - g.radius), rmax = std::max(rmax, g.radius);
+  if (!(std::max(xmax - xmin, zmax - zmin) <= 1e5 * 2.0 * rmax)) {
+    bad_file(path, 0, "grains span more than 1e5 grain diameters (corrupt coordinates or radii?)");
+  }
   bed.walls.left_x_m = xmin;
   bed.walls.right_x_m = xmax;
   bed.walls.floor_z_m = zmax;
