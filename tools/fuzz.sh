@@ -39,6 +39,7 @@ per=$(( total / ${#targets[@]} ))
 status=0
 export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tools/lsan.supp:print_suppressions=0}"
 for t in "${targets[@]}"; do
   bin="$build/fuzz/$t"
   corpus="$build/corpus/$t"

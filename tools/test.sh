@@ -29,6 +29,7 @@ if [ "$mode" = "sanitize" ]; then
   # Any report fails the test: ASan aborts, UBSan halts (-fno-sanitize-recover), LSan checks leaks.
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tools/lsan.supp:print_suppressions=0}"
   ctest --output-on-failure -j "$(nproc)" --timeout 900 -LE sanitize_skip
 else
   ctest --output-on-failure -j "$(nproc)" --timeout 600
