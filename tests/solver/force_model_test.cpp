@@ -285,7 +285,9 @@ TEST(ForceModelInertia, VerticalPushMatchesTrapezoidIntegral) {
     }
     ix *= -pi_i * (hi - lo) / n;
     iz *= -pi_i * (hi - lo) / n;
-    if (d >= 1.0) EXPECT_NEAR(iz, -pi_i * V * V * 4.0 / 3.0, 1e-9);  // int_0^pi sin^3 = 4/3
+    if (d >= 1.0) {
+      EXPECT_NEAR(iz, -pi_i * V * V * 4.0 / 3.0, 1e-9);  // int_0^pi sin^3 = 4/3
+    }
     const ScaledState s = at_depth(d, 0.0, V);
     const Resultant a = with.resultant(s), b = without.resultant(s);
     EXPECT_NEAR(a.fz - b.fz, iz, 1e-8 * std::fabs(iz)) << d;
@@ -335,7 +337,9 @@ TEST(ForceModelRegularisation, DefaultCloseToSharpAtHighSpeed) {
         if (diff > 1e-4 * scale) ++big;
       }
     }
-    if (mode == IntegrationMode::Polygon) EXPECT_LT(big, n / 10);
+    if (mode == IntegrationMode::Polygon) {
+      EXPECT_LT(big, n / 10);
+    }
   }
 }
 
