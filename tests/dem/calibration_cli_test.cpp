@@ -2,6 +2,7 @@
 // grid), --resume, the medium file through the solver (`drft run` echoes the
 // loaded medium), and exit status 2 naming the JSON path for bad configs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -24,7 +25,7 @@ struct CliRun {
 };
 
 CliRun drft(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "drft_calibration_cli_stderr.txt";
+  const fs::path err = fs::temp_directory_path() / ("drft_calibration_cli_stderr_" + std::to_string(::getpid()) + ".txt");
   const std::string cmd = std::string(DRFT_BINARY) + " " + args + " > /dev/null 2> " + err.string();
   const int raw = std::system(cmd.c_str());
   std::ifstream in(err);
@@ -41,7 +42,8 @@ json read_json(const fs::path& p) { return json::parse(std::ifstream(p)); }
 class CalibrationCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    work_ = fs::temp_directory_path() / "drft_calibration_quick";
+    // One directory per process: ctest runs each test of this suite as its own process, in parallel.
+    work_ = fs::temp_directory_path() / ("drft_calibration_quick_" + std::to_string(::getpid()));
     fs::remove_all(work_);
     first_ = drft("calibrate " + cfg("calibrate_quick.json") + " --work " + work_.string() + " -o " +
                   (work_ / "quick_medium.json").string() + " -j 2 -q");
@@ -115,7 +117,7 @@ TEST_F(CalibrationCli, MediumLoadsInTheSolverAndRoundTrips) {
 }
 
 TEST(CalibrationConfig, BadValuesExitTwoNamingTheJsonPath) {
-  const fs::path work = fs::temp_directory_path() / "drft_calibration_bad";
+  const fs::path work = fs::temp_directory_path() / ("drft_calibration_bad_" + std::to_string(::getpid()));
   const std::string base = "calibrate " + cfg("calibrate_quick.json") + " --work " + work.string() + " -q ";
   const std::pair<std::string, std::string> cases[] = {
       {"--set plate.speed_mps=-1", "plate.speed_mps"},

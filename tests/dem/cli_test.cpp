@@ -1,6 +1,7 @@
 // End to end: drft dem bed -> impact -> intrude on the example configs (shrunk
 // with --set), and exit status 2 with the JSON path on bad input.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -21,7 +22,7 @@ struct CliRun {
 };
 
 CliRun drft(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "drft_dem_cli_stderr.txt";
+  const fs::path err = fs::temp_directory_path() / ("drft_dem_cli_stderr_" + std::to_string(::getpid()) + ".txt");
   const std::string cmd = std::string(DRFT_BINARY) + " " + args + " > /dev/null 2> " + err.string();
   const int raw = std::system(cmd.c_str());
   std::ifstream in(err);
@@ -40,7 +41,7 @@ std::string first_line(const fs::path& p) {
 }
 
 TEST(DemCli, BedImpactIntrudeEndToEnd) {
-  const fs::path out = fs::temp_directory_path() / "drft_dem_cli";
+  const fs::path out = fs::temp_directory_path() / ("drft_dem_cli_" + std::to_string(::getpid()));
   fs::remove_all(out);
   CliRun r = drft("dem bed " + cfg("dem_bed.json") + " -o " + (out / "bed").string() +
                " --set grains.count=300 --set box.width_m=0.06 -q");
