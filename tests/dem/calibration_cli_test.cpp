@@ -12,6 +12,8 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "dem/dem_cli_util.hpp"
 #include <sys/wait.h>
 
 namespace {
@@ -19,22 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct CliRun {
-  int status;
-  std::string err;
-};
-
-CliRun drft(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("drft_calibration_cli_stderr_" + std::to_string(::getpid()) + ".txt");
-  const std::string cmd = std::string(DRFT_BINARY) + " " + args + " > /dev/null 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
-}
-
-std::string cfg(const char* name) { return std::string(DRFT_SOURCE_DIR) + "/data/configs/" + name; }
+using drft_cli_test::cfg;
+using drft_cli_test::CliRun;
+using drft_cli_test::drft;
 
 json read_json(const fs::path& p) { return json::parse(std::ifstream(p)); }
 
