@@ -39,16 +39,15 @@ if(DRFT_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
-# Version metadata recorded in every output file.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE DRFT_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT DRFT_GIT_HASH)
-  set(DRFT_GIT_HASH "unknown")
-endif()
+# Version metadata recorded in every output file. The git hash is taken at build time (every build),
+# not at configure time, so it follows commits made after cmake ran.
 configure_file(${CMAKE_SOURCE_DIR}/include/drft/common/build_info.hpp.in
                ${CMAKE_BINARY_DIR}/generated/drft/common/build_info.hpp @ONLY)
+set(DRFT_GIT_HASH_HEADER ${CMAKE_BINARY_DIR}/generated/drft/common/git_hash.hpp)
+set(DRFT_GIT_HASH_COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${DRFT_GIT_HASH_HEADER}
+                          -P ${CMAKE_SOURCE_DIR}/tools/git_hash.cmake)
+execute_process(COMMAND ${DRFT_GIT_HASH_COMMAND})
+add_custom_target(drft_git_hash ALL COMMAND ${DRFT_GIT_HASH_COMMAND} BYPRODUCTS ${DRFT_GIT_HASH_HEADER} VERBATIM)
 
 # ---------------------------------------------------------------------------
 # Targets

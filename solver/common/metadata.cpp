@@ -8,6 +8,7 @@
 #include <sundials/sundials_config.h>
 
 #include "drft/common/build_info.hpp"
+#include "drft/common/git_hash.hpp"
 
 namespace drft {
 
