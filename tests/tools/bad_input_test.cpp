@@ -3,23 +3,21 @@
 // output directory (not even a temporary) and never die from a signal.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "map_cli_util.hpp"
+#include "subprocess_util.hpp"
 
 namespace drft {
 namespace {
@@ -54,57 +52,17 @@ std::vector<BadCase> load_cases() {
   return out;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Exit {
-  bool exited = false;
-  int code = -1;
-  int signal = 0;
-  bool timed_out = false;
+struct Exit : test::ChildExit {
   std::string err;
 };
 
-// fork + exec build/drft (no shell, so a signal is seen as such), stdout/stderr to files.
+// build/drft run in `work_dir`, stdout / stderr to files there.
 Exit run_cli(const std::vector<std::string>& args, const std::string& work_dir, int timeout_s = 300) {
-  const std::string out_log = work_dir + "/stdout.log", err_log = work_dir + "/stderr.log";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(work_dir.c_str()) != 0) ::_exit(126);
-    const int fo = ::open(out_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int fe = ::open(err_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fo < 0 || fe < 0) ::_exit(126);
-    ::dup2(fo, 1);
-    ::dup2(fe, 2);
-    std::vector<std::string> copy = args;
-    std::string bin = DRFT_BINARY;
-    std::vector<char*> argv{bin.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(bin.c_str(), argv.data());
-    ::_exit(127);
-  }
+  const std::string err_log = work_dir + "/stderr.log";
   Exit e;
-  if (pid < 0) return e;
-  int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      e.timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  e.exited = WIFEXITED(status);
-  e.code = e.exited ? WEXITSTATUS(status) : -1;
-  e.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-  e.err = slurp(err_log);
+  static_cast<test::ChildExit&>(e) =
+      test::wait_child(test::spawn_drft(args, {work_dir + "/stdout.log", err_log, work_dir}), timeout_s);
+  e.err = test::slurp(err_log);
   return e;
 }
 
@@ -175,7 +133,7 @@ TEST_P(BadInput, ExitsTwoNamesPathAndRuleWritesNothing) {
     EXPECT_TRUE(f == "stdout.log" || f == "stderr.log" || f.rfind("out/", 0) == 0) << f;
   }
   if (!pre_existing.empty()) {
-    EXPECT_EQ(slurp(out + "/map.checkpoint"), "drft-map-checkpoint v1 0123456789abcdef\n");
+    EXPECT_EQ(test::slurp(out + "/map.checkpoint"), "drft-map-checkpoint v1 0123456789abcdef\n");
   }
 }
 

@@ -3,9 +3,7 @@
 // stops cleanly too (exit 130, no summary, no temporary file): `drft dem intrude` here.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -14,6 +12,7 @@
 
 #include "drft/common/interrupt.hpp"
 #include "map_cli_util.hpp"
+#include "subprocess_util.hpp"
 
 namespace drft {
 namespace {
@@ -21,44 +20,15 @@ namespace {
 namespace fs = std::filesystem;
 
 pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, 2);
-      ::dup2(fd, 1);
-    }
-    std::string bin = DRFT_BINARY;
-    std::vector<std::string> copy = args;
-    std::vector<char*> argv{bin.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(bin.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  return test::spawn_drft(args, {log, log, ""});
 }
 
-std::size_t checkpoint_rows(const std::string& path) {
-  const std::size_t n = test::count_lines(test::slurp(path));
-  return n > 0 ? n - 1 : 0;  // header line
-}
-
-// waitpid with a deadline; SIGKILL and fail when it passes.
+// The exit status, with a deadline (SIGKILL and fail when it passes).
 int wait_exit(pid_t pid, int timeout_s) {
-  int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      ADD_FAILURE() << "no exit within " << timeout_s << " s after SIGINT";
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test::ChildExit e = test::wait_child(pid, timeout_s);
+  if (e.timed_out) ADD_FAILURE() << "no exit within " << timeout_s << " s after SIGINT";
+  EXPECT_TRUE(e.exited) << "killed by signal " << e.signal;
+  return e.code;
 }
 
 void expect_no_temporaries(const std::string& dir) {
@@ -82,7 +52,7 @@ TEST(Interrupt, SigintStopsTheMapKeepsTheCheckpointAndResumeFinishesIt) {
   ASSERT_GT(pid, 0);
   const std::string checkpoint = out + "/map.checkpoint";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (checkpoint_rows(checkpoint) < 40 && std::chrono::steady_clock::now() < deadline) {
+  while (test::checkpoint_rows(checkpoint) < 40 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ASSERT_EQ(::kill(pid, SIGINT), 0);
@@ -91,7 +61,7 @@ TEST(Interrupt, SigintStopsTheMapKeepsTheCheckpointAndResumeFinishesIt) {
   ASSERT_EQ(code, kExitInterrupted) << log;
   EXPECT_NE(log.find("interrupted by SIGINT"), std::string::npos) << log;
   EXPECT_NE(log.find("--resume"), std::string::npos) << log;
-  const std::size_t kept = checkpoint_rows(checkpoint);
+  const std::size_t kept = test::checkpoint_rows(checkpoint);
   EXPECT_GE(kept, 40u);
   EXPECT_LT(kept, 240u);
   for (const char* f : {"map.csv", "map.json", "map.png", "map.svg"}) {

@@ -67,4 +67,10 @@ inline std::size_t count_lines(const std::string& text) {
   return n;
 }
 
+// Rows in a map checkpoint file (0 while it does not exist).
+inline std::size_t checkpoint_rows(const std::string& path) {
+  const std::size_t n = count_lines(slurp(path));
+  return n > 0 ? n - 1 : 0;  // header line
+}
+
 }  // namespace drft::test

@@ -3,39 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <thread>
 
 #include "map_cli_util.hpp"
+#include "subprocess_util.hpp"
 
 namespace drft {
 namespace {
-
-// Start `drft map ...` without a shell so the pid is drft's own.
-pid_t spawn_map(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    std::string bin = DRFT_BINARY;
-    argv.push_back(bin.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    std::FILE* f = std::freopen(log.c_str(), "w", stderr);
-    (void)f;
-    ::execv(bin.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-std::size_t checkpoint_rows(const std::string& path) {
-  const std::size_t n = test::count_lines(test::slurp(path));
-  return n > 0 ? n - 1 : 0;  // header line
-}
 
 TEST(MapResume, KilledRunFinishesWithResumeAndMatchesACleanRun) {
   const std::string dir = test::scratch_dir("resume");
@@ -47,19 +24,17 @@ TEST(MapResume, KilledRunFinishesWithResumeAndMatchesACleanRun) {
 
   // Slow every case down (test-only hook) so the kill lands mid-map.
   const std::string out = dir + "/killed";
-  const pid_t pid = spawn_map({"map", cfg, "-o", out, "--threads", "2", "-q", "--set", "map.debug.delay_ms=20"},
-                              dir + "/killed.log");
+  const pid_t pid = test::spawn_drft({"map", cfg, "-o", out, "--threads", "2", "-q", "--set", "map.debug.delay_ms=20"},
+                                    {"/dev/null", dir + "/killed.log", ""});
   ASSERT_GT(pid, 0);
   const std::string checkpoint = out + "/map.checkpoint";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (checkpoint_rows(checkpoint) < 40 && std::chrono::steady_clock::now() < deadline) {
+  while (test::checkpoint_rows(checkpoint) < 40 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the map finished before it was killed";
-  const std::size_t before = checkpoint_rows(checkpoint);
+  ASSERT_EQ(test::wait_child(pid, 60).signal, SIGKILL) << "the map finished before it was killed";
+  const std::size_t before = test::checkpoint_rows(checkpoint);
   EXPECT_GE(before, 40u);
   EXPECT_LT(before, 240u);
   EXPECT_FALSE(std::filesystem::exists(out + "/map.csv"));  // never a half-written result
