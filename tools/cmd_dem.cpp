@@ -70,6 +70,22 @@ void maybe_regravitate(Bed& bed, const ContactLaw& law, const std::optional<doub
   if (!rep.converged) warn(opts, "relaxation to the new gravity did not reach the kinetic-energy threshold");
 }
 
+// The common start of `dem impact` and `dem intrude`: the job's bed loaded (and re-gravitated when the
+// config asks for another g), the output directory made, and frame output wired into the callbacks.
+template <class Job, class Callbacks>
+Bed prepare_run(const Job& job, const ContactLaw& law, const JobOptions& opts, nlohmann::json& summary,
+                FrameWriter& fw, Callbacks& cb) {
+  Bed bed = load_bed(job.bed_path);
+  ensure_directory(opts.out_dir);
+  maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
+  fw = frame_writer(opts.out_dir, job.output);
+  if (job.output.frame_every_s > 0.0 && job.output.frames != FrameFormat::None) {
+    cb.frame = [&fw](const Simulation& s) { fw.write(s); };
+    cb.frame_every_s = job.output.frame_every_s;
+  }
+  return bed;
+}
+
 int run_bed(const JobOptions& opts) {
   const BedJob job = read_bed_job(load_config(opts), config_dir(opts));
   const ContactLaw law = make_contact_law(job.contact);
@@ -138,16 +154,10 @@ int run_bed(const JobOptions& opts) {
 int run_impact_cmd(const JobOptions& opts) {
   const ImpactJob job = read_impact_job(load_config(opts), config_dir(opts));
   const ContactLaw law = make_contact_law(job.contact);
-  Bed bed = load_bed(job.bed_path);
-  ensure_directory(opts.out_dir);
   nlohmann::json summary = {{"command", "dem impact"}};
-  maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
-  FrameWriter fw = frame_writer(opts.out_dir, job.output);
+  FrameWriter fw;
   ImpactCallbacks cb;
-  if (job.output.frame_every_s > 0.0 && job.output.frames != FrameFormat::None) {
-    cb.frame = [&fw](const Simulation& s) { fw.write(s); };
-    cb.frame_every_s = job.output.frame_every_s;
-  }
+  const Bed bed = prepare_run(job, law, opts, summary, fw, cb);
   Progress bar("impact", kProgressTicks, progress_enabled(opts));
   cb.progress = progress_fn(bar);
   const ImpactResult r = run_impact(bed, law, job.impact, cb);
@@ -191,16 +201,10 @@ int run_impact_cmd(const JobOptions& opts) {
 int run_intrude(const JobOptions& opts) {
   const IntrudeJob job = read_intrude_job(load_config(opts), config_dir(opts));
   const ContactLaw law = make_contact_law(job.contact);
-  Bed bed = load_bed(job.bed_path);
-  ensure_directory(opts.out_dir);
   nlohmann::json summary = {{"command", "dem intrude"}};
-  maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
-  FrameWriter fw = frame_writer(opts.out_dir, job.output);
+  FrameWriter fw;
   IntrusionCallbacks cb;
-  if (job.output.frame_every_s > 0.0 && job.output.frames != FrameFormat::None) {
-    cb.frame = [&fw](const Simulation& s) { fw.write(s); };
-    cb.frame_every_s = job.output.frame_every_s;
-  }
+  const Bed bed = prepare_run(job, law, opts, summary, fw, cb);
   Progress bar("intrude", kProgressTicks, progress_enabled(opts));
   cb.progress = progress_fn(bar);
   const IntrusionResult r = job.plate ? run_plate_intrusion(bed, law, job.plate_spec, cb)
