@@ -85,6 +85,26 @@ TEST_F(CalibrationCli, ResumeReusesEveryRunAndReproducesTheMedium) {
   EXPECT_EQ(a["bulk_density_kgpm3"], b["bulk_density_kgpm3"]);
 }
 
+// A shipped medium must be reproducible from its config alone: a second calibration from scratch
+// (fresh work directory, new bed, every plate run recomputed) on one thread instead of two gives the same
+// file except for the run's own record (versions, creation time, wall time).
+TEST_F(CalibrationCli, FreshRunOnOneThreadReproducesTheMedium) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path work = work_.string() + "_fresh";
+  fs::remove_all(work);
+  const CliRun r = drft("calibrate " + cfg("calibrate_quick.json") + " --work " + work.string() + " -o " +
+                        (work / "fresh_medium.json").string() + " -j 1 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json a = read_json(work_ / "quick_medium.json"), b = read_json(work / "fresh_medium.json");
+  for (json* m : {&a, &b}) {
+    ASSERT_TRUE((*m)["provenance"].contains("metadata"));
+    (*m)["provenance"].erase("metadata");
+    (*m)["provenance"].erase("wall_seconds");
+  }
+  EXPECT_EQ(a, b);
+  fs::remove_all(work);
+}
+
 TEST_F(CalibrationCli, MediumLoadsInTheSolverAndRoundTrips) {
   ASSERT_EQ(first_.status, 0) << first_.err;
   const fs::path medium = work_ / "quick_medium.json";
