@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -123,6 +124,42 @@ TEST_F(CalibrationCli, MediumLoadsInTheSolverAndRoundTrips) {
   EXPECT_EQ((*echoed)["lambda"], file["lambda"]);
   EXPECT_EQ((*echoed)["bulk_density_kgpm3"], file["bulk_density_kgpm3"]);
   EXPECT_EQ((*echoed)["provenance"], file["provenance"]);
+}
+
+// The shipped medium must be the product of the shipped config (tools/check_calibration.sh re-makes it
+// in full; this cheap check catches a config edited without re-making the medium): every setting the
+// config gives is the one recorded in the medium's provenance, and the medium loads in the solver.
+TEST(ShippedCalibration, MediumRecordsTheShippedConfigAndLoads) {
+  const std::string src = DRFT_SOURCE_DIR;
+  const json config = read_json(src + "/data/configs/calibrate_default.json");
+  const json medium = read_json(src + "/data/media/dem2d_default.json");
+  const json& prov = medium.at("provenance");
+  EXPECT_EQ(prov.at("calibration_name"), config.at("name"));
+  for (const auto& [key, value] : config.at("plate").items()) {
+    EXPECT_EQ(prov.at("plate").at(key).get<double>(), value.get<double>()) << "plate." << key;
+  }
+  for (const char* axis : {"beta_deg", "gamma_deg"}) {
+    EXPECT_EQ(prov.at("grid").at(axis).get<std::vector<double>>(), config.at("grid").at(axis).get<std::vector<double>>())
+        << axis;
+  }
+  const json& bed = prov.at("bed").at("config");
+  for (const auto& [key, value] : config.at("bed").at("grains").items()) {
+    if (value.is_number()) {
+      EXPECT_EQ(bed.at("grains").at(key).get<double>(), value.get<double>()) << key;
+    }
+  }
+  EXPECT_EQ(bed.at("seed"), config.at("bed").at("seed"));
+  EXPECT_EQ(bed.at("box").at("width_m").get<double>(), config.at("bed").at("box").at("width_m").get<double>());
+  for (const auto& [key, value] : config.at("bed").at("contact").items()) {
+    EXPECT_EQ(prov.at("contact").at(key), value.is_number() ? json(value.get<double>()) : value) << key;
+  }
+  EXPECT_NE(prov.at("metadata").at("git_hash"), "unknown");
+
+  const fs::path out = fs::temp_directory_path() / ("drft_shipped_medium_" + std::to_string(::getpid()));
+  const CliRun r = drft("run " + cfg("paper_example.json") + " -o " + out.string() +
+                        " --set medium=" + src + "/data/media/dem2d_default.json --set launch.froude=5 -q");
+  EXPECT_EQ(r.status, 0) << r.err;
+  fs::remove_all(out);
 }
 
 TEST(CalibrationConfig, BadValuesExitTwoNamingTheJsonPath) {
