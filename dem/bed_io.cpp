@@ -117,7 +117,9 @@ Bed load_bed(const std::string& path) {
     bad_file(path, 2, std::string("bad header: ") + e.what());
   }
   const std::size_t n = read_count(r, "grains");
-  bed.grains.reserve(n);
+  // The count is untrusted until the lines are read: reserve a bounded amount (a count beyond the
+  // file's grain lines ends in "unexpected end of file", not in a huge allocation).
+  bed.grains.reserve(std::min<std::size_t>(n, std::size_t{1} << 20));
   for (std::size_t k = 0; k < n; ++k) {
     if (!r.next(s)) bad_file(path, r.line, "unexpected end of file in grains");
     std::istringstream ss(s);

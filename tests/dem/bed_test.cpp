@@ -107,6 +107,25 @@ TEST(BedFile, BadFileNamesFileAndLine) {
   std::filesystem::remove(path);
 }
 
+// A grain count far beyond the file's lines (fuzz finding: 1e17 grains, one grain line) is reported as a
+// truncated file, without first trying to allocate memory for the count.
+TEST(BedFile, HugeGrainCountIsATruncatedFileNotAnAllocation) {
+  const std::string path = (std::filesystem::temp_directory_path() / "drft_huge_count.bed").string();
+  {
+    std::ofstream f(path);
+    f << "drft-dem-bed 1\n{\"gravity_mps2\":9.81,\"surface_z_m\":0,\"mass_model\":\"disc\","
+         "\"density_kgpm3\":2500,\"inertia_factor\":0.5,\"walls\":{\"has_floor\":true,\"floor_z_m\":0.1,"
+         "\"has_sides\":true,\"left_x_m\":0,\"right_x_m\":0.1}}\ngrains 105503054250748784\n0 0 0 0 0 0 0 0.001\n";
+  }
+  try {
+    load_bed(path);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("unexpected end of file in grains"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(BedImport, LammpsDumpDataAndTableGiveTheSameBed) {
