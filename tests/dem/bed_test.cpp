@@ -90,40 +90,33 @@ TEST(BedFile, SaveLoadRoundTripIsExact) {
   std::filesystem::remove(path);
 }
 
-TEST(BedFile, BadFileNamesFileAndLine) {
-  const std::string path = (std::filesystem::temp_directory_path() / "drft_bad.bed").string();
-  {
-    std::ofstream f(path);
-    f << "drft-dem-bed 1\n{\"gravity_mps2\":9.81,\"surface_z_m\":0,\"mass_model\":\"disc\","
-         "\"density_kgpm3\":2500,\"inertia_factor\":0.5,\"walls\":{\"has_floor\":true,\"floor_z_m\":0.1,"
-         "\"has_sides\":true,\"left_x_m\":0,\"right_x_m\":0.1}}\ngrains 2\n0 0 0 0 0 0 0 0.001\n1 0 0 0 0 0 0 -1\n";
-  }
+// A bed file with a valid header and then `body`; loading it must throw a ConfigError whose message
+// contains `expected` (with FILE replaced by the file's path).
+void expect_bad_bed(const std::string& name, const std::string& body, std::string expected) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << "drft-dem-bed 1\n{\"gravity_mps2\":9.81,\"surface_z_m\":0,\"mass_model\":\"disc\","
+                         "\"density_kgpm3\":2500,\"inertia_factor\":0.5,\"walls\":{\"has_floor\":true,"
+                         "\"floor_z_m\":0.1,\"has_sides\":true,\"left_x_m\":0,\"right_x_m\":0.1}}\n"
+                      << body;
+  if (const auto at = expected.find("FILE"); at != std::string::npos) expected.replace(at, 4, path);
   try {
     load_bed(path);
-    FAIL() << "expected ConfigError";
+    ADD_FAILURE() << "expected ConfigError for " << name;
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":5:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+}
+
+TEST(BedFile, BadFileNamesFileAndLine) {
+  expect_bad_bed("drft_bad.bed", "grains 2\n0 0 0 0 0 0 0 0.001\n1 0 0 0 0 0 0 -1\n", "FILE:5:");
 }
 
 // A grain count far beyond the file's lines (fuzz finding: 1e17 grains, one grain line) is reported as a
 // truncated file, without first trying to allocate memory for the count.
 TEST(BedFile, HugeGrainCountIsATruncatedFileNotAnAllocation) {
-  const std::string path = (std::filesystem::temp_directory_path() / "drft_huge_count.bed").string();
-  {
-    std::ofstream f(path);
-    f << "drft-dem-bed 1\n{\"gravity_mps2\":9.81,\"surface_z_m\":0,\"mass_model\":\"disc\","
-         "\"density_kgpm3\":2500,\"inertia_factor\":0.5,\"walls\":{\"has_floor\":true,\"floor_z_m\":0.1,"
-         "\"has_sides\":true,\"left_x_m\":0,\"right_x_m\":0.1}}\ngrains 105503054250748784\n0 0 0 0 0 0 0 0.001\n";
-  }
-  try {
-    load_bed(path);
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("unexpected end of file in grains"), std::string::npos) << e.what();
-  }
-  std::filesystem::remove(path);
+  expect_bad_bed("drft_huge_count.bed", "grains 105503054250748784\n0 0 0 0 0 0 0 0.001\n",
+                 "unexpected end of file in grains");
 }
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
