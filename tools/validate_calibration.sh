@@ -85,8 +85,9 @@ for case in cases:
     dd, rd = d["max_depth_over_radius"], r["max_depth_over_radius"]
     row = f"| {fr} | {angle} | {d['outcome']} ({d['reason']}) | {dd:.2f} | {r['outcome']} | {rd:.2f} | {rd / dd:.2f} |"
     if also:
-        t = load("also", case)["max_depth_over_radius"]
-        row += f" {load('also', case)['outcome']} | {t:.2f} | {t / dd:.2f} |"
+        t = load("also", case)
+        td = t["max_depth_over_radius"]
+        row += f" {t['outcome']} | {td:.2f} | {td / dd:.2f} |"
     rows.append(row)
 table = "\n".join(rows) + "\n"
 notes = f"Bed: {bed}\nDRFT medium: {medium}\n" + (f"Second medium: {also}\n" if also else "")

@@ -51,10 +51,7 @@ TEST(Interrupt, SigintStopsTheMapKeepsTheCheckpointAndResumeFinishesIt) {
                           dir + "/interrupted.log");
   ASSERT_GT(pid, 0);
   const std::string checkpoint = out + "/map.checkpoint";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (test::checkpoint_rows(checkpoint) < 40 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  test::wait_until([&] { return test::checkpoint_rows(checkpoint) >= 40; }, 120);
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   const int code = wait_exit(pid, 60);
   const std::string log = test::slurp(dir + "/interrupted.log");
@@ -100,10 +97,7 @@ TEST(Interrupt, SigintStopsADemIntrusionWithoutPartialOutputs) {
   const pid_t pid = spawn({"dem", "intrude", path, "-o", out, "-q"}, dir + "/dem.log");
   ASSERT_GT(pid, 0);
   // Wait until the bed is loaded and the run has started (the output directory appears just before).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(out) && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  test::wait_until([&] { return fs::exists(out); }, 120);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   const int code = wait_exit(pid, 60);

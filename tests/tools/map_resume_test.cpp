@@ -5,8 +5,6 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <thread>
 
 #include "map_cli_util.hpp"
 #include "subprocess_util.hpp"
@@ -28,10 +26,7 @@ TEST(MapResume, KilledRunFinishesWithResumeAndMatchesACleanRun) {
                                     {"/dev/null", dir + "/killed.log", ""});
   ASSERT_GT(pid, 0);
   const std::string checkpoint = out + "/map.checkpoint";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (test::checkpoint_rows(checkpoint) < 40 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  test::wait_until([&] { return test::checkpoint_rows(checkpoint) >= 40; }, 60);
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
   ASSERT_EQ(test::wait_child(pid, 60).signal, SIGKILL) << "the map finished before it was killed";
   const std::size_t before = test::checkpoint_rows(checkpoint);

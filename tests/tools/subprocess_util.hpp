@@ -39,6 +39,17 @@ inline pid_t spawn_drft(const std::vector<std::string>& args, const SpawnOptions
   ::_exit(127);
 }
 
+// Polls `done()` every 10 ms until it holds or `timeout_s` passes; returns whether it held.
+template <class Pred>
+bool wait_until(Pred done, int timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 struct ChildExit {
   bool exited = false;     // normal exit (then `code` is its status)
   int code = -1;
