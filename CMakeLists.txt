@@ -52,9 +52,11 @@ add_custom_target(drft_git_hash ALL COMMAND ${DRFT_GIT_HASH_COMMAND} BYPRODUCTS 
 # ---------------------------------------------------------------------------
 # Targets
 # ---------------------------------------------------------------------------
-add_subdirectory(solver)   # drft_common (solver/common) and drft_solver
-add_subdirectory(dem)      # drft_dem
-add_subdirectory(tools)    # drft executable
+add_subdirectory(tools/common)    # drft_common: units, config, errors, outcomes, files
+add_subdirectory(tools/campaign)  # drft_campaign: the map engine (grid, runners, checkpoint, stats)
+add_subdirectory(solver)          # drft_solver
+add_subdirectory(dem)             # drft_dem
+add_subdirectory(tools)           # drft executable
 
 if(DRFT_BUILD_TESTS)
   enable_testing()

@@ -9,23 +9,13 @@
 
 namespace drft::dem {
 
-std::string to_string(ImpactOutcome o) {
-  switch (o) {
-    case ImpactOutcome::Ricochet: return "ricochet";
-    case ImpactOutcome::RollOut: return "roll-out";
-    case ImpactOutcome::FullStop: return "full-stop";
-    case ImpactOutcome::Unresolved: return "unresolved";
-  }
-  return "unresolved";
-}
-
 namespace {
 
 void classify_at_rest(const ImpactOutcomeOptions& o, ImpactResult& r, const DiscBody& b) {
   r.final_depth_m = b.z_m + b.radius_m;
   const bool shallow = r.final_depth_m <= o.kappa * r.max_depth_m;
   const bool travelled = std::fabs(b.x_m - r.x_at_max_depth_m) >= o.rollout_travel_over_radius * b.radius_m;
-  r.outcome = shallow && travelled ? ImpactOutcome::RollOut : ImpactOutcome::FullStop;
+  r.outcome = shallow && travelled ? Outcome::RollOut : Outcome::FullStop;
 }
 
 TrajectorySample sample(const Simulation& sim, const DiscBody& b) {
@@ -97,7 +87,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
     if (touched && b.grain_contacts == 0 && depth < 0.0 && b.vz_mps < 0.0) {
       const double apex = -depth + b.vz_mps * b.vz_mps / (2.0 * g);
       if (apex >= o.ricochet_min_apex_over_radius * R) {
-        r.outcome = ImpactOutcome::Ricochet;
+        r.outcome = Outcome::Ricochet;
         r.reason = "ricochet";
         r.final_depth_m = depth;
         done = true;
@@ -124,7 +114,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
       continue;
     }
     if (sim.time_s() >= t_max) {
-      r.outcome = ImpactOutcome::Unresolved;
+      r.outcome = Outcome::Unresolved;
       r.reason = "t_max";
       r.final_depth_m = depth;
       done = true;

@@ -10,16 +10,6 @@
 
 namespace drft {
 
-std::string to_string(Outcome o) {
-  switch (o) {
-    case Outcome::Ricochet: return "ricochet";
-    case Outcome::RollOut: return "roll_out";
-    case Outcome::FullStop: return "full_stop";
-    case Outcome::Unresolved: return "unresolved";
-  }
-  return "unresolved";
-}
-
 std::string to_string(SolverMethod m) {
   switch (m) {
     case SolverMethod::Bdf: return "bdf";

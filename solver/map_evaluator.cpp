@@ -1,14 +1,28 @@
 #include "drft/solver/map_evaluator.hpp"
 
-#include <chrono>
 #include <memory>
-#include <set>
-#include <thread>
 
 #include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
 
 namespace drft {
+
+MapRow row_from_result(const ImpactResult& r) {
+  MapRow row;
+  row.outcome = r.outcome;
+  row.max_depth_over_radius = r.max_depth_over_radius;
+  row.end_time_scaled = r.end_time_scaled;
+  row.steps = r.stats.steps;
+  row.wall_seconds = r.stats.wall_seconds;
+  if (r.outcome != Outcome::Unresolved) {
+    row.status = RowStatus::Ok;
+  } else {
+    row.status = r.reason.rfind("solver failure", 0) == 0 ? RowStatus::Failed : RowStatus::Unresolved;
+    row.reason = r.reason;
+  }
+  return row;
+}
+
 namespace {
 
 // Solvers for one worker, built on first use for each gravity.
@@ -41,22 +55,6 @@ EvaluatorFactory impact_evaluator_factory(const MapSpec& spec) {
       launch.froude = c.froude;
       launch.angle_rad = deg_to_rad(c.angle_deg);
       return row_from_result(solvers->get(c.gravity_index, c.gravity_mps2).solve(launch));
-    };
-  };
-}
-
-EvaluatorFactory with_debug_hooks(EvaluatorFactory inner, const MapDebugOptions& debug) {
-  if (debug.fail_cells.empty() && debug.delay_ms <= 0) return inner;
-  const std::set<std::array<long, 3>> fail(debug.fail_cells.begin(), debug.fail_cells.end());
-  const double delay_ms = debug.delay_ms;
-  return [inner, fail, delay_ms]() -> CaseEvaluator {
-    CaseEvaluator eval = inner();
-    return [eval, fail, delay_ms](const MapCase& c) {
-      if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(delay_ms));
-      const std::array<long, 3> key{static_cast<long>(c.gravity_index), static_cast<long>(c.angle_index),
-                                    static_cast<long>(c.froude_index)};
-      if (fail.count(key) != 0) throw SolverError("injected failure (map.debug.fail_cells)");
-      return eval(c);
     };
   };
 }

@@ -9,20 +9,9 @@
 
 namespace drft {
 
-std::vector<double> axis_values(const AxisSpec& axis) {
-  std::vector<double> v(static_cast<std::size_t>(axis.count));
-  if (axis.count == 1) {
-    v[0] = axis.min;
-    return v;
-  }
-  const double span = axis.max - axis.min;
-  const double n = static_cast<double>(axis.count - 1);
-  for (long k = 0; k < axis.count; ++k) v[static_cast<std::size_t>(k)] = axis.min + span * (static_cast<double>(k) / n);
-  v.back() = axis.max;
-  return v;
+MapGrid map_grid(const MapSpec& spec) {
+  return MapGrid(spec.gravities_mps2, axis_values(spec.froude), axis_values(spec.angle_deg));
 }
-
-std::string to_string(RefineMode m) { return m == RefineMode::Full ? "full" : "adaptive"; }
 
 namespace {
 

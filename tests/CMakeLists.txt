@@ -18,6 +18,7 @@ function(drft_test_suite name dir)
 endfunction()
 
 drft_test_suite(drft_common_tests common drft_common)
+drft_test_suite(drft_campaign_tests campaign drft_campaign)
 drft_test_suite(drft_solver_tests solver drft_solver)
 drft_test_suite(drft_dem_tests dem drft_dem)
 drft_test_suite(drft_tools_tests tools drft_tools)

@@ -11,12 +11,12 @@
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
 #include "drft/common/progress.hpp"
-#include "drft/solver/map_builder.hpp"
-#include "drft/solver/map_checkpoint.hpp"
+#include "drft/campaign/map_builder.hpp"
+#include "drft/campaign/map_checkpoint.hpp"
 #include "drft/solver/map_evaluator.hpp"
 #include "drft/solver/map_output.hpp"
 #include "drft/solver/map_spec.hpp"
-#include "drft/solver/map_stats.hpp"
+#include "drft/campaign/map_stats.hpp"
 #include "map_mpi.hpp"
 #include "map_render.hpp"
 
@@ -137,7 +137,7 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   const nlohmann::json root = load_config(o.job);
   const std::string config_dir = std::filesystem::path(o.job.config).parent_path().string();
   const MapSpec spec = read_map_config(root, config_dir, o.force);
-  const MapGrid grid(spec);
+  const MapGrid grid = map_grid(spec);
   const std::size_t threads = o.threads > 0 ? o.threads : default_thread_count();
 
   if (writer) {

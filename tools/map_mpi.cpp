@@ -9,7 +9,7 @@
 #endif
 
 #include "drft/common/error.hpp"
-#include "drft/solver/map_row.hpp"
+#include "drft/campaign/map_row.hpp"
 
 namespace drft::cli {
 namespace {

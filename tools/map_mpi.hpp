@@ -9,7 +9,7 @@
 
 #include <memory>
 
-#include "drft/solver/map_runner.hpp"
+#include "drft/campaign/map_runner.hpp"
 
 namespace drft::cli {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "drft/solver/map_grid.hpp"
-#include "drft/solver/map_row.hpp"
+#include "drft/campaign/map_grid.hpp"
+#include "drft/campaign/map_row.hpp"
 
 namespace drft::cli {
 

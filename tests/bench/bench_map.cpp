@@ -11,7 +11,7 @@
 #include <cstdlib>
 
 #include "drft/common/config_reader.hpp"
-#include "drft/solver/map_builder.hpp"
+#include "drft/campaign/map_builder.hpp"
 #include "drft/solver/map_evaluator.hpp"
 #include "drft/solver/map_spec.hpp"
 
@@ -33,7 +33,7 @@ MapSpec paper_spec(long n_froude, long n_angle, bool earth_only) {
 }
 
 MapResult run(const MapSpec& spec, RefineMode mode, long coarse_step = 8) {
-  const MapGrid grid(spec);
+  const MapGrid grid = map_grid(spec);
   ThreadRunner runner(impact_evaluator_factory(spec), bench_threads());
   MapBuildOptions opt;
   opt.refine = {mode, coarse_step};

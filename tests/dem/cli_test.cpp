@@ -48,7 +48,7 @@ TEST(DemCli, BedImpactIntrudeEndToEnd) {
   EXPECT_EQ(first_line(out / "impact" / "trajectory.csv"),
             "t_s,x_m,z_m,phi_rad,vx_mps,vz_mps,omega_radps,t_scaled,x_over_radius,z_over_radius,froude");
   const auto imp = nlohmann::json::parse(std::ifstream(out / "impact" / "summary.json"));
-  EXPECT_TRUE(imp["outcome"] == "ricochet" || imp["outcome"] == "roll-out" || imp["outcome"] == "full-stop" ||
+  EXPECT_TRUE(imp["outcome"] == "ricochet" || imp["outcome"] == "roll_out" || imp["outcome"] == "full_stop" ||
               imp["outcome"] == "unresolved");
   EXPECT_NEAR(imp["inputs"]["froude"].get<double>(), 10.0, 1e-9);
   EXPECT_TRUE(fs::exists(out / "impact" / "frames" / "frame_000000.dump"));

@@ -42,7 +42,7 @@ ImpactSpec spec(double froude, double angle_deg) {
 
 TEST(Impact, FastShallowLaunchRicochets) {
   const ImpactResult r = run_impact(small_bed(), law(), spec(12, 20));
-  EXPECT_EQ(r.outcome, ImpactOutcome::Ricochet) << r.reason;
+  EXPECT_EQ(r.outcome, Outcome::Ricochet) << r.reason;
   EXPECT_GT(r.max_depth_m, 0.0);
   const auto& end = r.trajectory.back();
   EXPECT_LT(end.vz_mps, 0.0);                              // moving up
@@ -52,7 +52,7 @@ TEST(Impact, FastShallowLaunchRicochets) {
 
 TEST(Impact, SlowSteepLaunchStops) {
   const ImpactResult r = run_impact(small_bed(), law(), spec(2, 80));
-  EXPECT_EQ(r.outcome, ImpactOutcome::FullStop) << r.reason;
+  EXPECT_EQ(r.outcome, Outcome::FullStop) << r.reason;
   EXPECT_EQ(r.reason, "rest");
   EXPECT_GT(r.max_depth_m, 0.0);
   // At rest: the speed criterion holds at the end.
@@ -69,7 +69,7 @@ TEST(Impact, LaunchStateMatchesSpec) {
   EXPECT_NEAR(r.speed_mps, v0, 1e-12);
   EXPECT_NEAR(r.trajectory.front().vx_mps, v0 * std::cos(deg_to_rad(30)), 1e-12);
   EXPECT_NEAR(r.trajectory.front().z_m, -3 * kD, 1e-15);  // lowest point on the surface
-  EXPECT_EQ(r.outcome, ImpactOutcome::Unresolved);
+  EXPECT_EQ(r.outcome, Outcome::Unresolved);
   EXPECT_EQ(r.reason, "t_max");
 }
 

@@ -6,7 +6,7 @@
 
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
-#include "drft/solver/map_grid.hpp"
+#include "drft/campaign/map_grid.hpp"
 #include "drft/solver/map_spec.hpp"
 
 namespace drft {
@@ -37,7 +37,7 @@ TEST(MapSpec, ReadsTheGridAndGravities) {
   EXPECT_DOUBLE_EQ(s.gravities_mps2[2], 2.5);
   EXPECT_EQ(s.gravity_labels[0], "earth");
   EXPECT_EQ(s.gravity_labels[2], "");
-  const MapGrid grid(s);
+  const MapGrid grid = map_grid(s);
   EXPECT_EQ(grid.size(), 3u * 55u * 65u);
   EXPECT_DOUBLE_EQ(grid.froude().front(), 3.553);
   EXPECT_DOUBLE_EQ(grid.froude().back(), 24.87);

@@ -6,7 +6,7 @@
 #include <map>
 #include <vector>
 
-#include "drft/solver/map_grid.hpp"
+#include "drft/campaign/map_grid.hpp"
 #include "map_cli_util.hpp"
 #include "map_render.hpp"
 

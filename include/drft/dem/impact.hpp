@@ -20,13 +20,12 @@
 #include <string>
 #include <vector>
 
+#include "drft/common/outcome.hpp"
 #include "drft/dem/bed.hpp"
 #include "drft/dem/simulation.hpp"
 
 namespace drft::dem {
 
-enum class ImpactOutcome { Ricochet, RollOut, FullStop, Unresolved };
-std::string to_string(ImpactOutcome o);
 
 struct ProjectileSpec {
   double radius_m = 8.08e-3;
@@ -67,7 +66,7 @@ struct TrajectorySample {
 };
 
 struct ImpactResult {
-  ImpactOutcome outcome = ImpactOutcome::Unresolved;
+  Outcome outcome = Outcome::Unresolved;
   std::string reason;                  // ricochet | rest | bed_edge | t_max
   double speed_mps = 0.0, froude = 0.0, angle_rad = 0.0, gravity_mps2 = 0.0;
   double radius_m = 0.0, mass_kg = 0.0;

@@ -5,15 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "drft/common/outcome.hpp"
 #include "drft/solver/force_model.hpp"
 #include "drft/solver/medium.hpp"
 #include "drft/solver/projectile.hpp"
 #include "drft/solver/state.hpp"
 
 namespace drft {
-
-enum class Outcome { Ricochet, RollOut, FullStop, Unresolved };
-std::string to_string(Outcome o);  // "ricochet", "roll_out", "full_stop", "unresolved"
 
 enum class SolverMethod { Bdf, Adams, FixedRk4 };
 std::string to_string(SolverMethod m);  // "bdf", "adams", "fixed_rk4"

@@ -1,7 +1,8 @@
 // The production case evaluator: one ImpactSolver per worker and gravity.
 #pragma once
 
-#include "drft/solver/map_runner.hpp"
+#include "drft/campaign/map_row.hpp"
+#include "drft/campaign/map_runner.hpp"
 #include "drft/solver/map_spec.hpp"
 
 namespace drft {
@@ -9,8 +10,7 @@ namespace drft {
 // Evaluators that solve each case with the DRFT ImpactSolver (trajectory off).
 EvaluatorFactory impact_evaluator_factory(const MapSpec& spec);
 
-// Wrap a factory with the test-only map.debug hooks (injected failures, a delay per case).
-// Returns `inner` unchanged when no hook is set.
-EvaluatorFactory with_debug_hooks(EvaluatorFactory inner, const MapDebugOptions& debug);
+// The row of a solved impact (failures of the integrator become status failed).
+MapRow row_from_result(const ImpactResult& r);
 
 }  // namespace drft

@@ -6,8 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "drft/common/atomic_file.hpp"
-#include "drft/solver/map_builder.hpp"
-#include "drft/solver/map_stats.hpp"
+#include "drft/campaign/map_builder.hpp"
+#include "drft/campaign/map_stats.hpp"
+#include "drft/solver/map_spec.hpp"
 
 namespace drft {
 

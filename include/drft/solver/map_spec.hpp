@@ -8,31 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "drft/campaign/map_builder.hpp"
+#include "drft/campaign/map_debug.hpp"
+#include "drft/campaign/map_grid.hpp"
 #include "drft/solver/impact.hpp"
 
 namespace drft {
-
-// Evenly spaced values min..max (count >= 1; count 1 gives {min}).
-struct AxisSpec {
-  double min = 0;
-  double max = 0;
-  long count = 1;
-};
-std::vector<double> axis_values(const AxisSpec& axis);
-
-enum class RefineMode { Full, Adaptive };
-std::string to_string(RefineMode m);  // "full", "adaptive"
-
-struct RefineOptions {
-  RefineMode mode = RefineMode::Full;
-  long coarse_step = 8;  // adaptive: spacing of the first lattice in grid cells (power of 2)
-};
-
-// Test-only hooks (map.debug): documented in docs/maps.md, never used in production configs.
-struct MapDebugOptions {
-  std::vector<std::array<long, 3>> fail_cells;  // [gravity index, angle index, froude index]: solve throws
-  double delay_ms = 0;                          // sleep before each solve (lets tests kill a run mid-way)
-};
 
 struct MapSpec {
   std::vector<double> gravities_mps2;   // one map panel per entry [m/s^2]
@@ -47,6 +28,9 @@ struct MapSpec {
   MapDebugOptions debug;
   ImpactSpec base;                      // projectile, medium, solver, outcome (launch unused)
 };
+
+// The grid of a spec: its gravities, Fr axis and angle axis.
+MapGrid map_grid(const MapSpec& spec);
 
 inline constexpr double kMaxCellsWithoutForce = 1e7;
 

@@ -15,12 +15,19 @@
 #include <unordered_map>
 #include <vector>
 
-#include "drft/solver/map_grid.hpp"
-#include "drft/solver/map_row.hpp"
-#include "drft/solver/map_runner.hpp"
-#include "drft/solver/map_spec.hpp"
+#include "drft/campaign/map_grid.hpp"
+#include "drft/campaign/map_row.hpp"
+#include "drft/campaign/map_runner.hpp"
 
 namespace drft {
+
+enum class RefineMode { Full, Adaptive };
+std::string to_string(RefineMode m);  // "full", "adaptive"
+
+struct RefineOptions {
+  RefineMode mode = RefineMode::Full;
+  long coarse_step = 8;  // adaptive: spacing of the first lattice in grid cells (power of 2)
+};
 
 using RowStore = std::unordered_map<CellIndex, MapRow>;
 

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "drft/solver/map_grid.hpp"
-#include "drft/solver/map_row.hpp"
+#include "drft/campaign/map_grid.hpp"
+#include "drft/campaign/map_row.hpp"
 
 namespace drft {
 

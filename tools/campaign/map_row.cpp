@@ -1,4 +1,4 @@
-#include "drft/solver/map_row.hpp"
+#include "drft/campaign/map_row.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -49,22 +49,6 @@ Outcome outcome_of(CellCode c) {
     case CellCode::FullStop: return Outcome::FullStop;
     default: return Outcome::Unresolved;
   }
-}
-
-MapRow row_from_result(const ImpactResult& r) {
-  MapRow row;
-  row.outcome = r.outcome;
-  row.max_depth_over_radius = r.max_depth_over_radius;
-  row.end_time_scaled = r.end_time_scaled;
-  row.steps = r.stats.steps;
-  row.wall_seconds = r.stats.wall_seconds;
-  if (r.outcome != Outcome::Unresolved) {
-    row.status = RowStatus::Ok;
-  } else {
-    row.status = r.reason.rfind("solver failure", 0) == 0 ? RowStatus::Failed : RowStatus::Unresolved;
-    row.reason = r.reason;
-  }
-  return row;
 }
 
 MapRow failed_row(const std::string& reason) {

@@ -1,4 +1,4 @@
-#include "drft/solver/map_stats.hpp"
+#include "drft/campaign/map_stats.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "drft/solver/map_builder.hpp"
+#include "drft/campaign/map_builder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,6 +6,8 @@
 #include "map_refine.hpp"
 
 namespace drft {
+
+std::string to_string(RefineMode m) { return m == RefineMode::Full ? "full" : "adaptive"; }
 namespace {
 
 // Tallies of one finished or inferred row.

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "drft/common/error.hpp"
-#include "drft/solver/map_builder.hpp"
-#include "drft/solver/map_stats.hpp"
+#include "drft/campaign/map_builder.hpp"
+#include "drft/campaign/map_stats.hpp"
 #include "map_test_util.hpp"
 
 namespace drft {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "drft/solver/map_runner.hpp"
+#include "drft/campaign/map_runner.hpp"
 
 namespace drft::test {
 

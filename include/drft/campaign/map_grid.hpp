@@ -7,9 +7,16 @@
 #include <cstdint>
 #include <vector>
 
-#include "drft/solver/map_spec.hpp"
 
 namespace drft {
+
+// Evenly spaced values min..max (count >= 1; count 1 gives {min}).
+struct AxisSpec {
+  double min = 0;
+  double max = 0;
+  long count = 1;
+};
+std::vector<double> axis_values(const AxisSpec& axis);
 
 using CellIndex = std::uint64_t;
 
@@ -26,7 +33,6 @@ struct MapCase {
 
 class MapGrid {
  public:
-  explicit MapGrid(const MapSpec& spec);
   MapGrid(std::vector<double> gravities, std::vector<double> froude, std::vector<double> angle_deg);
 
   std::size_t n_gravity() const { return gravities_.size(); }

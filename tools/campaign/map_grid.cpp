@@ -1,9 +1,19 @@
-#include "drft/solver/map_grid.hpp"
+#include "drft/campaign/map_grid.hpp"
 
 namespace drft {
 
-MapGrid::MapGrid(const MapSpec& spec)
-    : MapGrid(spec.gravities_mps2, axis_values(spec.froude), axis_values(spec.angle_deg)) {}
+std::vector<double> axis_values(const AxisSpec& axis) {
+  std::vector<double> v(static_cast<std::size_t>(axis.count));
+  if (axis.count == 1) {
+    v[0] = axis.min;
+    return v;
+  }
+  const double span = axis.max - axis.min;
+  const double n = static_cast<double>(axis.count - 1);
+  for (long k = 0; k < axis.count; ++k) v[static_cast<std::size_t>(k)] = axis.min + span * (static_cast<double>(k) / n);
+  v.back() = axis.max;
+  return v;
+}
 
 MapGrid::MapGrid(std::vector<double> gravities, std::vector<double> froude, std::vector<double> angle_deg)
     : gravities_(std::move(gravities)), froude_(std::move(froude)), angle_(std::move(angle_deg)) {}

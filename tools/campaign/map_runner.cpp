@@ -1,4 +1,4 @@
-#include "drft/solver/map_runner.hpp"
+#include "drft/campaign/map_runner.hpp"
 
 #include <algorithm>
 #include <atomic>

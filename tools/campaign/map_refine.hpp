@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "drft/solver/map_grid.hpp"
-#include "drft/solver/map_row.hpp"
+#include "drft/campaign/map_grid.hpp"
+#include "drft/campaign/map_row.hpp"
 
 namespace drft::detail {
 

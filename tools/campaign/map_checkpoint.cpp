@@ -1,4 +1,4 @@
-#include "drft/solver/map_checkpoint.hpp"
+#include "drft/campaign/map_checkpoint.hpp"
 
 #include <algorithm>
 #include <cstdint>

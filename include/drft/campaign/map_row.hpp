@@ -7,8 +7,8 @@
 #include <limits>
 #include <string>
 
-#include "drft/solver/impact.hpp"
-#include "drft/solver/map_grid.hpp"
+#include "drft/common/outcome.hpp"
+#include "drft/campaign/map_grid.hpp"
 
 namespace drft {
 
@@ -33,8 +33,6 @@ inline constexpr int kCellCodeCount = 5;
 CellCode cell_code(const MapRow& row);
 std::string cell_code_name(CellCode c);  // "ricochet", "roll_out", "full_stop", "unresolved", "failed"
 
-// The row of a solved impact (failures of the integrator become status failed).
-MapRow row_from_result(const ImpactResult& r);
 // The row of a case whose evaluation threw.
 MapRow failed_row(const std::string& reason);
 // A cell that adaptive refinement filled from its corners.

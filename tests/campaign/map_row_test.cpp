@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "drft/solver/map_row.hpp"
+#include "drft/campaign/map_row.hpp"
 
 namespace drft {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "drft/solver/map_builder.hpp"
+#include "drft/campaign/map_builder.hpp"
 
 namespace drft {
 
