@@ -38,7 +38,10 @@ Bed deposit_grains(const DepositSpec& spec) {
     r.push_back(radius);
   }
   Bed bed;
-  bed.grains = make_particles(x, z, r, spec.mass_model, spec.density_kgpm3, spec.inertia_factor);
+  bed.thickness_m = spec.mass_model != MassModel::Slab ? 1.0
+                    : spec.thickness_m > 0.0            ? spec.thickness_m
+                                                        : spec.mean_diameter_m;
+  bed.grains = make_particles(x, z, r, spec.mass_model, spec.density_kgpm3, spec.inertia_factor, bed.thickness_m);
   bed.walls.floor_z_m = 0.0;
   bed.walls.left_x_m = 0.0;
   bed.walls.right_x_m = spec.width_m;

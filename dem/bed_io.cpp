@@ -9,6 +9,7 @@
 
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
+#include "drft/common/units.hpp"
 
 namespace drft::dem {
 
@@ -55,6 +56,7 @@ void save_bed(const Bed& bed, const std::string& path) {
   nlohmann::json h = {{"gravity_mps2", bed.gravity_mps2},
                       {"surface_z_m", bed.surface_z_m},
                       {"mass_model", to_string(bed.mass_model)},
+                      {"thickness_m", bed.thickness_m},
                       {"density_kgpm3", bed.density_kgpm3},
                       {"inertia_factor", bed.inertia_factor},
                       {"walls",
@@ -103,7 +105,17 @@ Bed load_bed(const std::string& path) {
   try {
     bed.gravity_mps2 = h.at("gravity_mps2").get<double>();
     bed.surface_z_m = h.at("surface_z_m").get<double>();
-    bed.mass_model = parse_mass_model(h.at("mass_model").get<std::string>());
+    const std::string model = h.at("mass_model").get<std::string>();
+    if (model != "slab" && model != "disc" && model != "sphere") {
+      bad_file(path, 2, "bad header: mass_model \"" + model + "\" (expected slab, disc or sphere)");
+    }
+    bed.mass_model = parse_mass_model(model);
+    // Beds written before the slab convention carry no thickness (disc and sphere: 1 m).
+    bed.thickness_m = h.contains("thickness_m") ? h.at("thickness_m").get<double>() : 1.0;
+    if (bed.mass_model == MassModel::Slab && !h.contains("thickness_m")) {
+      bad_file(path, 2, "bad header: a slab bed needs thickness_m");
+    }
+    if (!(bed.thickness_m > 0.0 && bed.thickness_m < 1e3)) bad_file(path, 2, "bad header: thickness_m must be in (0, 1000) m");
     bed.density_kgpm3 = h.at("density_kgpm3").get<double>();
     bed.inertia_factor = h.at("inertia_factor").get<double>();
     const auto& w = h.at("walls");
@@ -128,7 +140,7 @@ Bed load_bed(const std::string& path) {
     if (!(ss >> id >> x >> z >> vx >> vz >> w >> phi >> rad) || id != static_cast<long long>(k) || !(rad > 0.0)) {
       bad_file(path, r.line, "bad grain line (expected id x z vx vz omega phi radius, ids 0..N-1, radius > 0)");
     }
-    const std::size_t i = bed.grains.add(x, z, rad, grain_mass(bed.mass_model, bed.density_kgpm3, rad),
+    const std::size_t i = bed.grains.add(x, z, rad, grain_mass(bed.mass_model, bed.density_kgpm3, rad, bed.thickness_m),
                                          bed.inertia_factor);
     bed.grains.vx_mps[i] = vx;
     bed.grains.vz_mps[i] = vz;
@@ -172,6 +184,7 @@ namespace {
 struct RawGrain {
   long long id;
   double x, y, radius, vx = 0.0, vy = 0.0, wz = 0.0;
+  double mass = -1.0;  // the dump's mass column (< 0: none)
 };
 
 std::vector<RawGrain> read_dump(LineReader& r) {
@@ -195,7 +208,7 @@ std::vector<RawGrain> read_dump(LineReader& r) {
     };
     const int cid = col({"id"}), cx = col({"x", "xu"}), cy = col({"y", "yu"});
     const int crad = col({"radius"}), cdia = col({"diameter"});
-    const int cvx = col({"vx"}), cvy = col({"vy"}), cwz = col({"omegaz"});
+    const int cvx = col({"vx"}), cvy = col({"vy"}), cwz = col({"omegaz"}), cmass = col({"mass"});
     if (cid < 0 || cx < 0 || cy < 0 || (crad < 0 && cdia < 0)) {
       bad_file(r.path, r.line, "ITEM: ATOMS needs columns id, x (or xu), y (or yu) and radius (or diameter)");
     }
@@ -213,6 +226,7 @@ std::vector<RawGrain> read_dump(LineReader& r) {
       if (cvx >= 0) g.vx = v[static_cast<std::size_t>(cvx)];
       if (cvy >= 0) g.vy = v[static_cast<std::size_t>(cvy)];
       if (cwz >= 0) g.wz = v[static_cast<std::size_t>(cwz)];
+      if (cmass >= 0) g.mass = v[static_cast<std::size_t>(cmass)];
       frame.push_back(g);
     }
   }
@@ -279,6 +293,35 @@ ImportFormat detect(const std::string& path) {
   return ImportFormat::Table;
 }
 
+// Slab thickness of an imported bed: as given, else the mean diameter of its grains.
+double import_thickness(const std::vector<RawGrain>& raw, const ImportOptions& opt) {
+  if (opt.mass_model != MassModel::Slab) return 1.0;
+  if (opt.thickness_m > 0.0) return opt.thickness_m;
+  double sum = 0.0;
+  for (const RawGrain& g : raw) sum += 2.0 * g.radius;
+  return sum / static_cast<double>(raw.size());
+}
+
+// A dump that carries masses must agree with the chosen convention (1e-6 relative); otherwise
+// say which convention its masses follow.
+void check_dump_masses(const std::string& path, const std::vector<RawGrain>& raw, const Bed& bed) {
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const RawGrain& g = raw[i];
+    if (g.mass < 0.0) continue;
+    const double ours = bed.grains.mass_kg[i];
+    if (std::fabs(g.mass - ours) <= 1e-6 * std::max(std::fabs(g.mass), ours)) continue;
+    const double areal = g.mass / (kPi * g.radius * g.radius);
+    const double sphere = g.mass / (4.0 / 3.0 * kPi * g.radius * g.radius * g.radius);
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "grain %lld: the file's mass %.9g kg differs from the %s convention's %.9g kg; the file's masses "
+                  "match density/disc with an areal density of %.6g kg/m^2 (mass_model slab with density_kgpm3 x "
+                  "thickness_m = %.6g, or disc with density_kgpm3 %.6g) or density/sphere with %.6g kg/m^3",
+                  g.id, g.mass, to_string(bed.mass_model).c_str(), ours, areal, areal, areal, sphere);
+    bad_file(path, 0, buf);
+  }
+}
+
 }  // namespace
 
 Bed import_bed(const std::string& path, const ImportOptions& opt) {
@@ -292,6 +335,7 @@ Bed import_bed(const std::string& path, const ImportOptions& opt) {
   std::sort(raw.begin(), raw.end(), [](const RawGrain& a, const RawGrain& b) { return a.id < b.id; });
   Bed bed;
   bed.mass_model = opt.mass_model;
+  bed.thickness_m = import_thickness(raw, opt);
   bed.density_kgpm3 = opt.density_kgpm3;
   bed.inertia_factor = opt.inertia_factor;
   bed.gravity_mps2 = opt.gravity_mps2;
@@ -299,7 +343,7 @@ Bed import_bed(const std::string& path, const ImportOptions& opt) {
   for (const RawGrain& g : raw) {
     if (!(g.radius > 0.0)) bad_file(path, 0, "grain " + std::to_string(g.id) + " has radius <= 0");
     const std::size_t i = bed.grains.add(g.x, -g.y, g.radius,
-                                         grain_mass(opt.mass_model, opt.density_kgpm3, g.radius),
+                                         grain_mass(opt.mass_model, opt.density_kgpm3, g.radius, bed.thickness_m),
                                          opt.inertia_factor);
     bed.grains.vx_mps[i] = g.vx;
     bed.grains.vz_mps[i] = -g.vy;
@@ -315,6 +359,7 @@ Bed import_bed(const std::string& path, const ImportOptions& opt) {
   if (!(std::max(xmax - xmin, zmax - zmin) <= 1e5 * 2.0 * rmax)) {
     bad_file(path, 0, "grains span more than 1e5 grain diameters (corrupt coordinates or radii?)");
   }
+  check_dump_masses(path, raw, bed);
   bed.walls.left_x_m = xmin;
   bed.walls.right_x_m = xmax;
   bed.walls.floor_z_m = zmax;

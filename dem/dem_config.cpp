@@ -105,13 +105,20 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
     d.mean_diameter_m = g->number("mean_diameter_m", d.mean_diameter_m, Range::open(0.0, 10.0, "m"));
     d.polydispersity = g->number("polydispersity", d.polydispersity, {0.0, 0.9, false, false, ""});
     d.density_kgpm3 = g->number("density_kgpm3", d.density_kgpm3, Range::open(0.0, 1e6, "kg/m^3"));
-    d.mass_model = parse_mass_model(g->choice("mass_model", "disc", {"disc", "sphere"}));
+    d.mass_model = parse_mass_model(g->choice("mass_model", "slab", {"slab", "disc", "sphere"}));
+    if (g->has("thickness_m")) {
+      if (d.mass_model != MassModel::Slab) g->fail("thickness_m", "only with grains.mass_model \"slab\"");
+      d.thickness_m = g->number("thickness_m", 0.0, Range::open(0.0, 10.0, "m"));
+    }
     d.inertia_factor = g->number("inertia_factor", d.inertia_factor, Range::open_closed(0.0, 1.0));
     g->finish();
   }
   res["grains"] = {{"count", d.grain_count}, {"mean_diameter_m", d.mean_diameter_m},
                    {"polydispersity", d.polydispersity}, {"density_kgpm3", d.density_kgpm3},
                    {"mass_model", to_string(d.mass_model)}, {"inertia_factor", d.inertia_factor}};
+  if (d.mass_model == MassModel::Slab) {
+    res["grains"]["thickness_m"] = d.thickness_m > 0.0 ? Json(d.thickness_m) : Json("mean grain diameter");
+  }
   if (auto b = root.optional_object("box")) {
     d.width_m = b->number("width_m", d.width_m, Range::open(0.0, 1e3, "m"));
     b->finish();
@@ -129,6 +136,7 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
         parse_import_format(im->choice("format", "auto", {"auto", "lammps_dump", "lammps_data", "table"}));
     im->finish();
     job.import_options.mass_model = d.mass_model;
+    job.import_options.thickness_m = d.thickness_m;
     job.import_options.density_kgpm3 = d.density_kgpm3;
     job.import_options.inertia_factor = d.inertia_factor;
     job.import_options.gravity_mps2 = d.gravity_mps2;

@@ -39,7 +39,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
 
   DiscBody disc;
   disc.radius_m = R;
-  disc.mass_kg = grain_mass(bed.mass_model, spec.projectile.density_kgpm3, R);
+  disc.mass_kg = grain_mass(bed.mass_model, spec.projectile.density_kgpm3, R, bed.thickness_m);
   disc.inertia_kgm2 = spec.projectile.inertia_factor * disc.mass_kg * R * R;
   disc.motion = BodyMotion::Free;
   disc.x_m = l.x_m ? *l.x_m : bed.walls.left_x_m + 0.2 * bed.walls.width_m();
@@ -48,6 +48,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   disc.vz_mps = r.speed_mps * std::sin(l.angle_rad);
   disc.omega_radps = l.spin_radps;
   r.mass_kg = disc.mass_kg;
+  r.mass_per_length_kgpm = disc.mass_kg / per_metre_thickness(bed.mass_model, bed.thickness_m);
 
   const double v_max = std::sqrt(r.speed_mps * r.speed_mps + 2.0 * g * l.height_over_radius * R);
   const TimeStepChoice ts = choose_time_step(law, bed.grains, std::max(v_max, 1e-6), spec.dt_s,

@@ -18,6 +18,7 @@ IntrusionResult drive(Simulation& sim, const Bed& bed, Body& (Simulation::*get)(
   IntrusionResult r;
   const auto total_steps = static_cast<std::int64_t>(std::ceil(travel / (speed * sim.dt_s())));
   const int n = std::max(1, every);
+  const double thickness = per_metre_thickness(bed.mass_model, bed.thickness_m);
   const std::int64_t frame_every =
       cb.frame_every_s > 0.0 ? std::max<std::int64_t>(1, std::llround(cb.frame_every_s / sim.dt_s())) : 0;
   if (cb.frame && frame_every > 0) cb.frame(sim);
@@ -35,8 +36,9 @@ IntrusionResult drive(Simulation& sim, const Bed& bed, Body& (Simulation::*get)(
     acc.contacts += b.grain_contacts;
     if (++in_window == n || s + 1 == total_steps) {
       const double w = 1.0 / in_window;
+      const double wf = w / thickness;  // forces per metre of thickness
       IntrusionSample out{acc.t_s * w, acc.x_m * w, acc.z_m * w, acc.z_m * w - bed.surface_z_m,
-                          acc.fx_n * w, acc.fz_n * w, acc.torque_nm * w, acc.contacts * w};
+                          acc.fx_n * wf, acc.fz_n * wf, acc.torque_nm * wf, acc.contacts * w};
       r.samples.push_back(out);
       acc = IntrusionSample{};
       in_window = 0;

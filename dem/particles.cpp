@@ -7,11 +7,32 @@
 
 namespace drft::dem {
 
-std::string to_string(MassModel m) { return m == MassModel::Sphere ? "sphere" : "disc"; }
-MassModel parse_mass_model(const std::string& s) { return s == "sphere" ? MassModel::Sphere : MassModel::Disc; }
+std::string to_string(MassModel m) {
+  switch (m) {
+    case MassModel::Slab: return "slab";
+    case MassModel::Disc: return "disc";
+    case MassModel::Sphere: return "sphere";
+  }
+  return "slab";
+}
 
-double grain_mass(MassModel model, double density, double r) {
-  return model == MassModel::Sphere ? density * 4.0 / 3.0 * kPi * r * r * r : density * kPi * r * r;
+MassModel parse_mass_model(const std::string& s) {
+  if (s == "sphere") return MassModel::Sphere;
+  if (s == "disc") return MassModel::Disc;
+  return MassModel::Slab;
+}
+
+double grain_mass(MassModel model, double density, double r, double thickness_m) {
+  switch (model) {
+    case MassModel::Slab: return density * kPi * r * r * thickness_m;
+    case MassModel::Disc: return density * kPi * r * r;
+    case MassModel::Sphere: return density * 4.0 / 3.0 * kPi * r * r * r;
+  }
+  return density * kPi * r * r * thickness_m;
+}
+
+double per_metre_thickness(MassModel model, double thickness_m) {
+  return model == MassModel::Slab ? thickness_m : 1.0;
 }
 
 void Particles::reserve(std::size_t n) {
@@ -60,11 +81,11 @@ double Particles::kinetic_energy_j() const {
 
 Particles make_particles(const std::vector<double>& x, const std::vector<double>& z,
                          const std::vector<double>& radius, MassModel model, double density,
-                         double inertia_factor) {
+                         double inertia_factor, double thickness_m) {
   Particles p;
   p.reserve(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
-    p.add(x[i], z[i], radius[i], grain_mass(model, density, radius[i]), inertia_factor);
+    p.add(x[i], z[i], radius[i], grain_mass(model, density, radius[i], thickness_m), inertia_factor);
   }
   return p;
 }

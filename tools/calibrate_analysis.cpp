@@ -100,7 +100,9 @@ BedStats bed_stats(const dem::Bed& bed) {
   const double z0 = bed.surface_z_m + margin, z1 = bed.walls.floor_z_m - margin;
   double mass = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.x_m[i] >= x0 && p.x_m[i] < x1 && p.z_m[i] >= z0 && p.z_m[i] < z1) mass += p.mass_kg[i];
+    if (p.x_m[i] >= x0 && p.x_m[i] < x1 && p.z_m[i] >= z0 && p.z_m[i] < z1) {
+      mass += p.mass_kg[i] / dem::per_metre_thickness(bed.mass_model, bed.thickness_m);  // per metre
+    }
   }
   s.bulk_density_kgpm3 = (x1 > x0 && z1 > z0) ? mass / ((x1 - x0) * (z1 - z0)) : 0.0;
   s.width_m = bed.walls.width_m();

@@ -131,6 +131,8 @@ int run_bed(const JobOptions& opts) {
                     {"width_m", bed.walls.width_m()},
                     {"depth_m", bed.walls.floor_z_m - bed.surface_z_m},
                     {"mean_diameter_m", d_mean},
+                    {"mass_model", to_string(bed.mass_model)},
+                    {"thickness_m", bed.thickness_m},
                     {"gravity_mps2", bed.gravity_mps2},
                     {"packing_fraction", phi},
                     {"contacts", bed.contacts.pairs.size()},
@@ -169,7 +171,8 @@ int run_impact_cmd(const JobOptions& opts) {
   summary["outcome"] = to_string(r.outcome);
   summary["reason"] = r.reason;
   summary["inputs"] = {{"froude", r.froude}, {"speed_mps", r.speed_mps}, {"angle_deg", rad_to_deg(r.angle_rad)},
-                       {"gravity_mps2", r.gravity_mps2}, {"radius_m", R}, {"mass_kg", r.mass_kg}};
+                       {"gravity_mps2", r.gravity_mps2}, {"radius_m", R}, {"mass_kg", r.mass_kg},
+                       {"mass_per_length_kgpm", r.mass_per_length_kgpm}};
   summary["max_depth_m"] = r.max_depth_m;
   summary["max_depth_over_radius"] = r.max_depth_m / R;
   summary["final_depth_over_radius"] = r.final_depth_m / R;

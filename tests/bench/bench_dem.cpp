@@ -68,7 +68,7 @@ const BenchSetup& setup() {
 DiscBody projectile(const Bed& bed, double froude, double angle_deg) {
   DiscBody d;
   d.radius_m = kProjectileRadius;
-  d.mass_kg = grain_mass(bed.mass_model, bed.density_kgpm3, d.radius_m);
+  d.mass_kg = grain_mass(bed.mass_model, bed.density_kgpm3, d.radius_m, bed.thickness_m);
   d.inertia_kgm2 = 0.4 * d.mass_kg * d.radius_m * d.radius_m;
   const double v = drft::speed_from_froude(froude, bed.gravity_mps2, d.radius_m);
   d.x_m = bed.walls.left_x_m + 0.2 * bed.walls.width_m();

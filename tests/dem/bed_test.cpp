@@ -27,6 +27,7 @@ DepositSpec small_deposit(int n, std::uint64_t seed) {
   s.mean_diameter_m = 2.4e-3;
   s.width_m = 25 * 2.4e-3;
   s.seed = seed;
+  s.mass_model = MassModel::Disc;  // the stiffness above is chosen for unit-thickness masses
   s.settle.ke_fraction = 1e-4;
   s.settle.max_time_s = 2.0;
   return s;

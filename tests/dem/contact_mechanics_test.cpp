@@ -18,7 +18,7 @@ TEST(HertzContact, PeakForceAndDurationMatchClosedForm) {
   const ContactParams params = testing::frictionless(DampingModel::None, 1.0);
   const ContactLaw law = make_contact_law(params);
   const double v = 2.0;  // relative approach speed [m/s]
-  const double m = grain_mass(MassModel::Disc, kRho, kRadius);
+  const double m = grain_mass(MassModel::Disc, kRho, kRadius, 1.0);
   const double m_eff = 0.5 * m, r_eff = 0.5 * kRadius;
   // Closed form: delta_max from energy balance, F_max = 4/3 E* sqrt(R) delta_max^1.5,
   // duration 2.9432 delta_max / v (= 2.868 (m^2/(R E^2 v))^(1/5)).
@@ -96,7 +96,7 @@ double final_rolling_speed(double inertia_factor, double v0) {
   params.friction = 0.4;
   params.youngs_modulus_pa = 1e8;
   const ContactLaw law = make_contact_law(params);
-  const double m = grain_mass(MassModel::Disc, kRho, kRadius);
+  const double m = grain_mass(MassModel::Disc, kRho, kRadius, 1.0);
   const double g = 9.81;
   const double delta_eq = std::pow(m * g / (4.0 / 3.0 * law.e_eff_pa * std::sqrt(kRadius)), 2.0 / 3.0);
   Particles p = make_particles({0.0}, {-(kRadius - delta_eq)}, {kRadius}, MassModel::Disc, kRho,

@@ -26,6 +26,7 @@ const Bed& small_bed() {
     s.mean_diameter_m = kD;
     s.width_m = 42 * kD;
     s.seed = 4;
+    s.mass_model = MassModel::Disc;  // unit thickness, with the stiffness chosen for it (E = 5e9 Pa)
     return build_bed(s, law());
   }();
   return bed;

@@ -29,7 +29,8 @@ struct Bed {
   ContactState contacts;
   double gravity_mps2 = 9.81;     // gravity the bed is in equilibrium with
   double surface_z_m = 0.0;       // measured free surface (0 after normalisation)
-  MassModel mass_model = MassModel::Disc;
+  MassModel mass_model = MassModel::Slab;
+  double thickness_m = 1.0;       // slab thickness [m] (slab model; 1 for disc and sphere)
   double density_kgpm3 = 2500.0;
   double inertia_factor = 0.5;
   nlohmann::json info = nlohmann::json::object();  // provenance (contact law, settle stats, ...)
@@ -48,7 +49,8 @@ struct DepositSpec {
   double mean_diameter_m = 2.4e-3;
   double polydispersity = 0.15;   // radii uniform in [r (1 - p), r (1 + p)]
   double density_kgpm3 = 2500.0;
-  MassModel mass_model = MassModel::Disc;
+  MassModel mass_model = MassModel::Slab;
+  double thickness_m = 0.0;       // slab thickness [m]; <= 0: the mean grain diameter
   double inertia_factor = 0.5;
   std::uint64_t seed = 1;
   double gravity_mps2 = 9.81;

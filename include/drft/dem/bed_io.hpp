@@ -33,7 +33,8 @@ ImportFormat parse_import_format(const std::string& s);  // "auto" | "lammps_dum
 
 struct ImportOptions {
   ImportFormat format = ImportFormat::Auto;
-  MassModel mass_model = MassModel::Disc;
+  MassModel mass_model = MassModel::Slab;
+  double thickness_m = 0.0;        // slab thickness [m]; <= 0: the mean diameter of the imported grains
   double density_kgpm3 = 2500.0;   // overrides the data file's per-atom density
   double inertia_factor = 0.5;
   double gravity_mps2 = 9.81;

@@ -69,7 +69,9 @@ struct ImpactResult {
   Outcome outcome = Outcome::Unresolved;
   std::string reason;                  // ricochet | rest | bed_edge | t_max
   double speed_mps = 0.0, froude = 0.0, angle_rad = 0.0, gravity_mps2 = 0.0;
-  double radius_m = 0.0, mass_kg = 0.0;
+  double radius_m = 0.0;
+  double mass_kg = 0.0;                // the projectile body (slab, disc or sphere) [kg]
+  double mass_per_length_kgpm = 0.0;   // per metre of thickness (the DRFT's mass_per_length_kgpm)
   double dt_s = 0.0, contact_time_s = 0.0;
   std::string dt_warning;
   double first_contact_s = -1.0, end_time_s = 0.0;

@@ -8,7 +8,9 @@
 // +x these are exactly Li's (beta, gamma); the caller mirrors for other cases.
 //
 // Forces are those the grains exert on the body, in the world frame (z down):
-// a plate pushed down feels fz_n < 0 (upward). Per metre of thickness for discs.
+// a plate pushed down feels fz_n < 0 (upward). Forces and torques are per metre of
+// out-of-plane thickness: the slab's force divided by its thickness (mass conventions in
+// particles.hpp), so they are in the DRFT's per-metre units (N/m, N m/m).
 // Each sample is the time average over `sample_every_steps` steps (every step's
 // force enters exactly one sample), stamped at the window's mid time and depth.
 #pragma once
@@ -54,8 +56,8 @@ struct IntrusionSample {
   double t_s = 0.0;
   double x_m = 0.0, z_m = 0.0;   // body centre
   double depth_m = 0.0;          // centre depth below the initial surface
-  double fx_n = 0.0, fz_n = 0.0; // grain force on the body (window average)
-  double torque_nm = 0.0;        // about the body centre
+  double fx_n = 0.0, fz_n = 0.0; // grain force on the body (window average) [N per metre of thickness]
+  double torque_nm = 0.0;        // about the body centre [N m per metre of thickness]
   double contacts = 0.0;         // mean number of grain contacts
 };
 

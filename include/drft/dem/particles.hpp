@@ -1,10 +1,14 @@
 // Grains as structure-of-arrays: 2D discs in the (x, z) plane, z DEPTH positive down.
 //
-// Mass convention (physics.md D7): a disc is a slab of unit out-of-plane thickness,
-// m = rho * pi * r^2 * (1 m)  [kg, i.e. kg per metre of thickness], I = k m r^2 with
-// k = 0.5 (solid disc, D8) unless chosen otherwise. The `sphere` convention
-// (LAMMPS 2D: m = rho 4/3 pi r^3, usually with k = 0.4) is selectable for parity
-// with LAMMPS inputs.
+// Mass conventions (docs/physics.md, decision D16):
+//   slab   (default): a disc is a slab of thickness t (default: the bed's mean grain
+//          diameter) of the real density, m = rho pi r^2 t [kg]. Contact forces are the
+//          Hertz forces of that slab; quantities handed to calibration or compared with
+//          the DRFT are per metre of thickness (divided by t).
+//   disc : unit thickness, m = rho pi r^2 (1 m) [kg per metre] (the former D7 convention).
+//   sphere: LAMMPS 2D spheres, m = rho 4/3 pi r^3 (usually with k = 0.4); per-metre
+//          quantities treat the monolayer as unit thickness.
+// I = k m r^2 with k = 0.5 (solid disc, D8) unless chosen otherwise.
 //
 // Storage index == stable id (0..N-1): the engine never reorders a running
 // system; beds are sorted spatially once, when they are saved.
@@ -16,12 +20,17 @@
 
 namespace drft::dem {
 
-enum class MassModel { Disc, Sphere };
-std::string to_string(MassModel m);
-MassModel parse_mass_model(const std::string& s);  // "disc" | "sphere" (caller validates)
+enum class MassModel { Slab, Disc, Sphere };
+std::string to_string(MassModel m);                // "slab" | "disc" | "sphere"
+MassModel parse_mass_model(const std::string& s);  // the same names (caller validates)
 
-// Mass of one grain [kg per metre of thickness for Disc, kg for Sphere].
-double grain_mass(MassModel model, double density_kgpm3, double radius_m);
+// Mass of one grain [kg]: rho pi r^2 t (slab), rho pi r^2 (1 m) (disc), rho 4/3 pi r^3 (sphere).
+// `thickness_m` is used by the slab model only.
+double grain_mass(MassModel model, double density_kgpm3, double radius_m, double thickness_m);
+
+// The thickness that turns a body's force or mass into a per-metre quantity [m]: t for the
+// slab model, 1 m for disc and sphere.
+double per_metre_thickness(MassModel model, double thickness_m);
 
 struct Particles {
   std::vector<double> x_m, z_m;          // centre [m]
@@ -29,7 +38,7 @@ struct Particles {
   std::vector<double> omega_radps;       // spin about the out-of-plane axis, d(phi)/dt [rad/s]
   std::vector<double> phi_rad;           // orientation [rad]
   std::vector<double> radius_m;          // [m]
-  std::vector<double> mass_kg;           // [kg] (per metre of thickness for discs)
+  std::vector<double> mass_kg;           // [kg] (of the slab, disc or sphere: see the mass conventions)
   std::vector<double> inv_mass;          // 1/m
   std::vector<double> inv_inertia;       // 1/I
   std::vector<double> fx_n, fz_n;        // contact force of the current step [N]
@@ -48,7 +57,7 @@ struct Particles {
 // Build grains with the given radii and positions (all at rest).
 Particles make_particles(const std::vector<double>& x, const std::vector<double>& z,
                          const std::vector<double>& radius, MassModel model,
-                         double density_kgpm3, double inertia_factor);
+                         double density_kgpm3, double inertia_factor, double thickness_m = 1.0);
 
 // Reorder grains (perm[k] = old index of new grain k). Returns old->new map.
 std::vector<int> permute(Particles& p, const std::vector<int>& perm);
