@@ -109,6 +109,7 @@ Bed build_bed(const DepositSpec& spec, const ContactLaw& law, SettleReport* repo
   // time step is resolved at the free-fall speed over the whole column.
   const double v_settle = std::max(std::sqrt(2.0 * spec.gravity_mps2 * column), 0.05);
   const TimeStepChoice ts = choose_time_step(law, bed.grains, v_settle, spec.dt_s, spec.steps_per_contact);
+  enforce_time_step(ts, spec.allow_coarse_dt);
   SettleReport rep = settle_bed(bed, law, spec.settle, ts.dt_s, progress);
   rep.warning = ts.warning;
   normalise_surface(bed);

@@ -38,13 +38,15 @@ nlohmann::json to_json(const SettleSpec& s) {
           {"check_every_s", s.check_every_s}};
 }
 
-void read_time(ConfigReader& root, double& dt, double& steps_per_contact, nlohmann::json& resolved) {
+void read_time(ConfigReader& root, double& dt, double& steps_per_contact, bool& allow_coarse,
+               nlohmann::json& resolved) {
   if (auto r = root.optional_object("time")) {
     dt = r->number("dt_s", dt, Range::non_negative("s"));
     steps_per_contact = r->number("steps_per_contact", steps_per_contact, Range::closed(5.0, 1e5));
+    allow_coarse = r->boolean("allow_coarse_dt", allow_coarse);
     r->finish();
   }
-  resolved["time"] = {{"dt_s", dt}, {"steps_per_contact", steps_per_contact}};
+  resolved["time"] = {{"dt_s", dt}, {"steps_per_contact", steps_per_contact}, {"allow_coarse_dt", allow_coarse}};
 }
 
 OutputSpec read_output(ConfigReader& root, nlohmann::json& resolved, int default_every) {
@@ -80,6 +82,35 @@ SettleSpec relax_defaults() {
 }
 
 }  // namespace
+
+ImpactOutcomeOptions read_impact_outcome(ConfigReader& r) {
+  ImpactOutcomeOptions o;
+  o.kappa = r.number("kappa", o.kappa, Range::open_closed(0.0, 1.0));
+  o.rollout_travel_over_radius = r.number("rollout_travel_over_radius", o.rollout_travel_over_radius, Range::closed(0.0, 1e3));
+  o.rest_rule = parse_rest_rule(r.choice("rest_rule", to_string(o.rest_rule), {"excursion", "speed"}));
+  o.rest_window_scaled = r.number("rest_window_scaled", o.rest_window_scaled, Range::open_closed(0.0, 1e3));
+  o.rest_excursion_over_radius = r.number("rest_excursion_over_radius", o.rest_excursion_over_radius, Range::open_closed(0.0, 10.0));
+  o.rest_rotation_rad = r.number("rest_rotation_rad", o.rest_rotation_rad, Range::open_closed(0.0, 100.0, "rad"));
+  o.rest_speed_scaled = r.number("rest_speed_scaled", o.rest_speed_scaled, Range::open_closed(0.0, 10.0));
+  o.rest_dwell_scaled = r.number("rest_dwell_scaled", o.rest_dwell_scaled, Range::closed(0.0, 1e3));
+  o.ricochet_min_apex_over_radius = r.number("ricochet_min_apex_over_radius", o.ricochet_min_apex_over_radius, Range::closed(0.0, 1e3));
+  o.t_max_scaled = r.number("t_max_scaled", o.t_max_scaled, Range::open_closed(0.0, 1e6));
+  r.finish();
+  return o;
+}
+
+nlohmann::json to_json(const ImpactOutcomeOptions& o) {
+  return {{"kappa", o.kappa},
+          {"rollout_travel_over_radius", o.rollout_travel_over_radius},
+          {"rest_rule", to_string(o.rest_rule)},
+          {"rest_window_scaled", o.rest_window_scaled},
+          {"rest_excursion_over_radius", o.rest_excursion_over_radius},
+          {"rest_rotation_rad", o.rest_rotation_rad},
+          {"rest_speed_scaled", o.rest_speed_scaled},
+          {"rest_dwell_scaled", o.rest_dwell_scaled},
+          {"ricochet_min_apex_over_radius", o.ricochet_min_apex_over_radius},
+          {"t_max_scaled", o.t_max_scaled}};
+}
 
 double read_gravity(const nlohmann::json& v, const std::string& path) {
   if (v.is_string()) {
@@ -153,7 +184,7 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
     job.regravitate = rs;
     res["regravitate"] = {{"gravity_mps2", rs.gravity_mps2}, {"relax", to_json(rs.settle)}};
   }
-  read_time(root, d.dt_s, d.steps_per_contact, res);
+  read_time(root, d.dt_s, d.steps_per_contact, d.allow_coarse_dt, res);
   job.output = read_output(root, res, 10);
   job.bed_file = root.string("bed_file", job.bed_file);
   res["bed_file"] = job.bed_file;
@@ -206,21 +237,10 @@ ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& di
   if (s.launch.froude) res["launch"]["froude"] = *s.launch.froude;
   if (s.launch.speed_mps) res["launch"]["speed_mps"] = *s.launch.speed_mps;
   if (s.launch.x_m) res["launch"]["x_m"] = *s.launch.x_m;
-  ImpactOutcomeOptions& o = s.outcome;
-  if (auto r = root.optional_object("outcome")) {
-    o.kappa = r->number("kappa", o.kappa, Range::open_closed(0.0, 1.0));
-    o.rollout_travel_over_radius = r->number("rollout_travel_over_radius", o.rollout_travel_over_radius, Range::closed(0.0, 1e3));
-    o.rest_speed_scaled = r->number("rest_speed_scaled", o.rest_speed_scaled, Range::open_closed(0.0, 10.0));
-    o.rest_dwell_scaled = r->number("rest_dwell_scaled", o.rest_dwell_scaled, Range::closed(0.0, 1e3));
-    o.ricochet_min_apex_over_radius = r->number("ricochet_min_apex_over_radius", o.ricochet_min_apex_over_radius, Range::closed(0.0, 1e3));
-    o.t_max_scaled = r->number("t_max_scaled", o.t_max_scaled, Range::open_closed(0.0, 1e6));
-    r->finish();
-  }
-  res["outcome"] = {{"kappa", o.kappa}, {"rollout_travel_over_radius", o.rollout_travel_over_radius},
-                    {"rest_speed_scaled", o.rest_speed_scaled}, {"rest_dwell_scaled", o.rest_dwell_scaled},
-                    {"ricochet_min_apex_over_radius", o.ricochet_min_apex_over_radius},
-                    {"t_max_scaled", o.t_max_scaled}};
-  read_time(root, s.dt_s, s.steps_per_contact, res);
+  s.outcome = ImpactOutcomeOptions{};
+  if (auto r = root.optional_object("outcome")) s.outcome = read_impact_outcome(*r);
+  res["outcome"] = to_json(s.outcome);
+  read_time(root, s.dt_s, s.steps_per_contact, s.allow_coarse_dt, res);
   job.output = read_output(root, res, 10);
   s.sample_every_steps = job.output.sample_every_steps;
   root.finish();
@@ -236,6 +256,7 @@ IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& 
   job.plate = root.choice("body", "plate", {"plate", "disc"}) == "plate";
   res["body"] = job.plate ? "plate" : "disc";
   double dt = 0.0, spc = 30.0;
+  bool coarse = false;
   if (job.plate) {
     PlateSpec& p = job.plate_spec;
     ConfigReader r = root.object("plate");
@@ -277,10 +298,11 @@ IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& 
     job.fit_depth_m = std::make_pair(lo, hi);
     res["fit"] = {{"depth_min_m", lo}, {"depth_max_m", hi}};
   }
-  read_time(root, dt, spc, res);
+  read_time(root, dt, spc, coarse, res);
   job.output = read_output(root, res, 100);
   job.plate_spec.dt_s = job.disc_spec.dt_s = dt;
   job.plate_spec.steps_per_contact = job.disc_spec.steps_per_contact = spc;
+  job.plate_spec.allow_coarse_dt = job.disc_spec.allow_coarse_dt = coarse;
   job.plate_spec.sample_every_steps = job.disc_spec.sample_every_steps = job.output.sample_every_steps;
   root.finish();
   return job;

@@ -66,6 +66,42 @@ void write_trajectory_csv(const std::string& path, const ImpactResult& r) {
   write_file_atomic(path, s);
 }
 
+nlohmann::json impact_result_json(const ImpactResult& r, std::size_t grains) {
+  const double R = r.radius_m, ts = time_scale(r.gravity_mps2, R), vs = velocity_scale(r.gravity_mps2, R);
+  const double particle_steps = static_cast<double>(r.steps) * static_cast<double>(grains);
+  nlohmann::json j;
+  j["outcome"] = to_string(r.outcome);
+  j["reason"] = r.reason;
+  j["inputs"] = {{"froude", r.froude},
+                 {"speed_mps", r.speed_mps},
+                 {"angle_deg", rad_to_deg(r.angle_rad)},
+                 {"gravity_mps2", r.gravity_mps2},
+                 {"radius_m", R},
+                 {"mass_kg", r.mass_kg},
+                 {"mass_per_length_kgpm", r.mass_per_length_kgpm},
+                 {"launch_x_m", r.launch_x_m}};
+  j["max_depth_m"] = r.max_depth_m;
+  j["max_depth_over_radius"] = r.max_depth_m / R;
+  j["final_depth_over_radius"] = r.final_depth_m / R;
+  j["x_at_max_depth_m"] = r.x_at_max_depth_m;
+  j["travel_after_max_depth_over_radius"] = (r.final_x_m - r.x_at_max_depth_m) / R;
+  j["first_contact_s"] = r.first_contact_s;
+  j["end_time_s"] = r.end_time_s;
+  j["end_time_scaled"] = r.end_time_s / ts;
+  if (r.outcome == Outcome::Ricochet) {
+    j["exit"] = {{"speed_mps", r.exit_speed_mps}, {"froude", r.exit_speed_mps / vs}, {"angle_deg", r.exit_angle_deg}};
+  }
+  j["time_step"] = {{"dt_s", r.dt_s},
+                    {"collision_duration_s", r.collision_duration_s},
+                    {"steps_per_collision", r.collision_duration_s / r.dt_s}};
+  if (!r.dt_warning.empty()) j["time_step"]["warning"] = r.dt_warning;
+  j["stats"] = {{"steps", r.steps},
+                {"grains", grains},
+                {"wall_seconds", r.wall_seconds},
+                {"particle_steps_per_s", r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0}};
+  return j;
+}
+
 void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m) {
   std::string s = "t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm,fx_per_length_npm,fz_per_length_npm,contacts\n";
   for (const auto& q : r.samples) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
+#include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
 #include "drft/dem/time_step.hpp"
 
@@ -11,119 +13,142 @@ namespace drft::dem {
 
 namespace {
 
-void classify_at_rest(const ImpactOutcomeOptions& o, ImpactResult& r, const DiscBody& b) {
-  r.final_depth_m = b.z_m + b.radius_m;
-  const bool shallow = r.final_depth_m <= o.kappa * r.max_depth_m;
-  const bool travelled = std::fabs(b.x_m - r.x_at_max_depth_m) >= o.rollout_travel_over_radius * b.radius_m;
-  r.outcome = shallow && travelled ? Outcome::RollOut : Outcome::FullStop;
+// Speed the time step must resolve: the launch speed plus the fall from the launch height.
+double largest_speed_mps(const Bed& bed, const ImpactSpec& spec, double speed) {
+  const double h = spec.launch.height_over_radius * spec.projectile.radius_m;
+  return std::max(std::sqrt(speed * speed + 2.0 * bed.gravity_mps2 * h), 1e-6);
 }
 
-TrajectorySample sample(const Simulation& sim, const DiscBody& b) {
+double launch_speed_mps(const Bed& bed, const ImpactSpec& spec) {
+  const ImpactLaunch& l = spec.launch;
+  return l.speed_mps ? *l.speed_mps : speed_from_froude(l.froude.value_or(0.0), bed.gravity_mps2, spec.projectile.radius_m);
+}
+
+// The bed_edge margin: two of the largest grain diameters from a side wall.
+double edge_margin_m(const Bed& bed) { return 2.0 * 2.0 * bed.grains.max_radius(); }
+
+ProjectileState state_of(const Simulation& sim, const DiscBody& b) {
   return {sim.time_s(), b.x_m, b.z_m, b.phi_rad, b.vx_mps, b.vz_mps, b.omega_radps, b.grain_contacts};
 }
 
-}  // namespace
+TrajectorySample sample(const ProjectileState& s) {
+  return {s.t_s, s.x_m, s.z_m, s.phi_rad, s.vx_mps, s.vz_mps, s.omega_radps, s.grain_contacts};
+}
 
-ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec,
-                        const ImpactCallbacks& cb) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  ImpactResult r;
-  const double g = bed.gravity_mps2;
+void check_finite(const ProjectileState& s, std::int64_t step) {
+  for (const double v : {s.x_m, s.z_m, s.phi_rad, s.vx_mps, s.vz_mps, s.omega_radps}) {
+    if (!std::isfinite(v)) {
+      throw DemStateError("DEM state at step " + std::to_string(step) + ": the projectile has a non-finite state");
+    }
+  }
+}
+
+DiscBody make_projectile(const Bed& bed, const ImpactSpec& spec, double speed) {
   const double R = spec.projectile.radius_m;
   const ImpactLaunch& l = spec.launch;
-  r.gravity_mps2 = g;
-  r.radius_m = R;
-  r.angle_rad = l.angle_rad;
-  r.speed_mps = l.speed_mps ? *l.speed_mps : speed_from_froude(l.froude.value_or(0.0), g, R);
-  r.froude = froude(r.speed_mps, g, R);
-
   DiscBody disc;
   disc.radius_m = R;
   disc.mass_kg = grain_mass(bed.mass_model, spec.projectile.density_kgpm3, R, bed.thickness_m);
   disc.inertia_kgm2 = spec.projectile.inertia_factor * disc.mass_kg * R * R;
   disc.motion = BodyMotion::Free;
-  disc.x_m = l.x_m ? *l.x_m : bed.walls.left_x_m + 0.2 * bed.walls.width_m();
+  disc.x_m = launch_x_m(bed, spec);
   disc.z_m = bed.surface_z_m - R - l.height_over_radius * R;
-  disc.vx_mps = r.speed_mps * std::cos(l.angle_rad);
-  disc.vz_mps = r.speed_mps * std::sin(l.angle_rad);
+  disc.vx_mps = speed * std::cos(l.angle_rad);
+  disc.vz_mps = speed * std::sin(l.angle_rad);
   disc.omega_radps = l.spin_radps;
+  return disc;
+}
+
+void fill_result(const OutcomeVerdict& v, ImpactResult& r) {
+  r.outcome = v.outcome;
+  r.reason = v.reason;
+  r.first_contact_s = v.first_contact_s;
+  r.end_time_s = v.end_time_s;
+  r.max_depth_m = v.max_depth_m;
+  r.x_at_max_depth_m = v.x_at_max_depth_m;
+  r.final_depth_m = v.final_depth_m;
+  r.final_x_m = v.final_x_m;
+  r.exit_speed_mps = v.exit_speed_mps;
+  r.exit_angle_deg = v.exit_angle_deg;
+}
+
+}  // namespace
+
+double launch_x_m(const Bed& bed, const ImpactSpec& spec) {
+  return spec.launch.x_m ? *spec.launch.x_m : bed.walls.left_x_m + 0.2 * bed.walls.width_m();
+}
+
+void check_impact_preconditions(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec) {
+  const double x = launch_x_m(bed, spec), R = spec.projectile.radius_m, margin = edge_margin_m(bed);
+  if (bed.walls.has_sides && !(x - R > bed.walls.left_x_m + margin && x + R < bed.walls.right_x_m - margin)) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "launch.x_m = %.6g: the launch point must lie inside the bed, more than the projectile radius plus "
+                  "two grain diameters (%.4g m) from each side wall, i.e. in (%.6g, %.6g) m",
+                  x, R + margin, bed.walls.left_x_m + R + margin, bed.walls.right_x_m - R - margin);
+    throw ConfigError("launch.x_m", buf);
+  }
+  const TimeStepChoice ts = choose_time_step(law, bed.grains, largest_speed_mps(bed, spec, launch_speed_mps(bed, spec)),
+                                             spec.dt_s, spec.steps_per_contact);
+  enforce_time_step(ts, spec.allow_coarse_dt);
+}
+
+ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec, const ImpactCallbacks& cb) {
+  check_impact_preconditions(bed, law, spec);
+  const auto wall_start = std::chrono::steady_clock::now();
+  ImpactResult r;
+  const double g = bed.gravity_mps2, R = spec.projectile.radius_m;
+  r.gravity_mps2 = g;
+  r.radius_m = R;
+  r.angle_rad = spec.launch.angle_rad;
+  r.speed_mps = launch_speed_mps(bed, spec);
+  r.froude = froude(r.speed_mps, g, R);
+  const DiscBody disc = make_projectile(bed, spec, r.speed_mps);
   r.mass_kg = disc.mass_kg;
   r.mass_per_length_kgpm = disc.mass_kg / per_metre_thickness(bed.mass_model, bed.thickness_m);
+  r.launch_x_m = disc.x_m;
 
-  const double v_max = std::sqrt(r.speed_mps * r.speed_mps + 2.0 * g * l.height_over_radius * R);
-  const TimeStepChoice ts = choose_time_step(law, bed.grains, std::max(v_max, 1e-6), spec.dt_s,
+  const TimeStepChoice ts = choose_time_step(law, bed.grains, largest_speed_mps(bed, spec, r.speed_mps), spec.dt_s,
                                              spec.steps_per_contact);
   r.dt_s = ts.dt_s;
-  r.contact_time_s = ts.contact_time_s;
+  r.collision_duration_s = ts.contact_time_s;
   r.dt_warning = ts.warning;
 
   Simulation sim = make_simulation(bed, law, ts.dt_s);
   const int k = sim.add_disc(disc);
-  const ImpactOutcomeOptions& o = spec.outcome;
-  const double tscale = time_scale(g, R), vscale = velocity_scale(g, R);
-  const double t_max = o.t_max_scaled * tscale;
-  const double dwell = o.rest_dwell_scaled * tscale;
-  const double edge = 2.0 * 2.0 * bed.grains.max_radius();
+  ClassifierGeometry geo{g, R, bed.surface_z_m, std::nullopt, std::nullopt};
+  if (bed.walls.has_sides) {
+    geo.left_limit_m = bed.walls.left_x_m + edge_margin_m(bed);
+    geo.right_limit_m = bed.walls.right_x_m - edge_margin_m(bed);
+  }
+  ImpactClassifier classifier(spec.outcome, geo);
   const std::int64_t frame_every =
       cb.frame_every_s > 0.0 ? std::max<std::int64_t>(1, std::llround(cb.frame_every_s / ts.dt_s)) : 0;
   if (cb.frame && frame_every > 0) cb.frame(sim);
-  double rest_since = -1.0;
-  r.trajectory.push_back(sample(sim, sim.disc(k)));
+  ProjectileState s = state_of(sim, sim.disc(k));
+  r.trajectory.push_back(sample(s));
   const int every = std::max(1, spec.sample_every_steps);
   bool done = false;
   while (!done) {
+    const double t_before = sim.time_s();
     sim.step();
-    const DiscBody& b = sim.disc(k);
-    const double depth = b.z_m + R - bed.surface_z_m;
-    if (b.grain_contacts > 0 && r.first_contact_s < 0.0) r.first_contact_s = sim.time_s();
-    if (depth > r.max_depth_m) {
-      r.max_depth_m = depth;
-      r.x_at_max_depth_m = b.x_m;
-    }
-    if (sim.steps() % every == 0) r.trajectory.push_back(sample(sim, b));
+    s = state_of(sim, sim.disc(k));
+    check_finite(s, sim.steps());
+    if (sim.steps() % every == 0) r.trajectory.push_back(sample(s));
     if (cb.frame && frame_every > 0 && sim.steps() % frame_every == 0) cb.frame(sim);
-    if (cb.progress && sim.steps() % 1000 == 0) cb.progress(sim.time_s(), t_max);
-
-    const bool touched = r.first_contact_s >= 0.0;
-    if (touched && b.grain_contacts == 0 && depth < 0.0 && b.vz_mps < 0.0) {
-      const double apex = -depth + b.vz_mps * b.vz_mps / (2.0 * g);
-      if (apex >= o.ricochet_min_apex_over_radius * R) {
-        r.outcome = Outcome::Ricochet;
-        r.reason = "ricochet";
-        r.final_depth_m = depth;
-        done = true;
-        continue;
-      }
-    }
-    const double speed = std::hypot(b.vx_mps, b.vz_mps) + std::fabs(b.omega_radps) * R;
-    if (touched && speed < o.rest_speed_scaled * vscale) {
-      if (rest_since < 0.0) rest_since = sim.time_s();
-      if (sim.time_s() - rest_since >= dwell) {
-        classify_at_rest(o, r, b);
-        r.reason = "rest";
-        done = true;
-        continue;
-      }
-    } else {
-      rest_since = -1.0;
-    }
-    if (bed.walls.has_sides &&
-        (b.x_m - R < bed.walls.left_x_m + edge || b.x_m + R > bed.walls.right_x_m - edge)) {
-      classify_at_rest(o, r, b);
-      r.reason = "bed_edge";
-      done = true;
-      continue;
-    }
-    if (sim.time_s() >= t_max) {
+    if (cb.progress && sim.steps() % 1000 == 0) cb.progress(sim.time_s(), classifier.t_max_s());
+    if (!(sim.time_s() > t_before)) {  // dt below the resolution of t: the run cannot advance
+      fill_result(classifier.verdict(), r);
       r.outcome = Outcome::Unresolved;
-      r.reason = "t_max";
-      r.final_depth_m = depth;
-      done = true;
+      r.reason = "clock: the time step no longer advances the time";
+      r.end_time_s = sim.time_s();
+      break;
     }
+    done = classifier.update(s);
+    if (done) fill_result(classifier.verdict(), r);
   }
-  if (r.trajectory.back().t_s != sim.time_s()) r.trajectory.push_back(sample(sim, sim.disc(k)));
+  if (r.trajectory.back().t_s != s.t_s) r.trajectory.push_back(sample(s));
   if (cb.frame && frame_every > 0 && sim.steps() % frame_every != 0) cb.frame(sim);
-  r.end_time_s = sim.time_s();
   r.steps = sim.steps();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;

@@ -67,6 +67,7 @@ IntrusionResult run_plate_intrusion(const Bed& bed, const ContactLaw& law, const
   // Relative speed at a contact is the drive speed plus grain motion; resolve it at 10x.
   const TimeStepChoice ts = choose_time_step(law, bed.grains, std::max(10.0 * spec.speed_mps, 0.01),
                                              spec.dt_s, spec.steps_per_contact);
+  enforce_time_step(ts, spec.allow_coarse_dt);
   Simulation sim = make_simulation(bed, law, ts.dt_s);
   const int k = sim.add_plate(p);
   IntrusionResult r = drive<PlateBody>(sim, bed, &Simulation::plate, k, spec.speed_mps, spec.travel_m,
@@ -89,6 +90,7 @@ IntrusionResult run_disc_intrusion(const Bed& bed, const ContactLaw& law, const 
   d.z_m = bed.surface_z_m + (spec.start_depth_m ? *spec.start_depth_m : -spec.radius_m);
   const double v = std::max(10.0 * (spec.speed_mps + std::fabs(spec.spin_radps) * spec.radius_m), 0.01);
   const TimeStepChoice ts = choose_time_step(law, bed.grains, v, spec.dt_s, spec.steps_per_contact);
+  enforce_time_step(ts, spec.allow_coarse_dt);
   Simulation sim = make_simulation(bed, law, ts.dt_s);
   const int k = sim.add_disc(d);
   IntrusionResult r = drive<DiscBody>(sim, bed, &Simulation::disc, k, spec.speed_mps, spec.travel_m,

@@ -156,7 +156,7 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
   bool out = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double dx = x[i] - x_ref_[i], dz = z[i] - z_ref_[i];
-    out |= dx * dx + dz * dz > a[i] * a[i];  // branch-free: vectorises
+    out |= !(dx * dx + dz * dz <= a[i] * a[i]);  // branch-free: vectorises; NaN counts as moved
   }
   return out;
 }

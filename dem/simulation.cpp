@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "pair_kernel.hpp"
 
@@ -21,6 +23,7 @@ Simulation::Simulation(Particles grains, const ContactLaw& law, const BoxWalls& 
 void Simulation::refresh() {
   wall_contacts_.resize(grains_.size());
   rmax_ = grains_.max_radius();
+  rmin_ = grains_.min_radius();
   nlist_.build(grains_);
   wall_contacts_.select(nlist_, grains_, walls_);
   for (auto& d : discs_) rebuild_disc(d);
@@ -46,7 +49,63 @@ void Simulation::step() {
   ++steps_;
   update_lists();
   compute_forces(true);
+  if (max_overlap_m_ > rmin_) check_overlap();
   kick();
+}
+
+namespace {
+
+[[noreturn]] void state_error(std::int64_t step, double t, const std::string& what) {
+  char head[96];
+  std::snprintf(head, sizeof head, "DEM state at step %lld (t = %.9g s): ", static_cast<long long>(step), t);
+  throw DemStateError(head + what);
+}
+
+}  // namespace
+
+void Simulation::check_state() const {
+  const Particles& p = grains_;
+  const std::pair<const std::vector<double>*, const char*> fields[] = {
+      {&p.x_m, "x_m"}, {&p.z_m, "z_m"}, {&p.vx_mps, "vx_mps"}, {&p.vz_mps, "vz_mps"}, {&p.omega_radps, "omega_radps"}};
+  for (const auto& [v, name] : fields) {
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      if (!std::isfinite((*v)[i])) {
+        state_error(steps_, time_s_, "grain " + std::to_string(i) + " has a non-finite " + name + " (" +
+                                         std::to_string((*v)[i]) + ")");
+      }
+    }
+  }
+  for (std::size_t k = 0; k < discs_.size(); ++k) {
+    const DiscBody& b = discs_[k].body;
+    for (const double v : {b.x_m, b.z_m, b.vx_mps, b.vz_mps, b.omega_radps}) {
+      if (!std::isfinite(v)) state_error(steps_, time_s_, "disc body " + std::to_string(k) + " has a non-finite state");
+    }
+  }
+}
+
+// An overlap beyond the smallest grain radius: find the pair for the message.
+void Simulation::check_overlap() const {
+  const Particles& p = grains_;
+  const auto& rows = nlist_.row_start();
+  const auto& nb = nlist_.neighbors();
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    for (int k = rows[i]; k < rows[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(nb[static_cast<std::size_t>(k)]);
+      const double delta = p.radius_m[i] + p.radius_m[j] - std::hypot(p.x_m[i] - p.x_m[j], p.z_m[i] - p.z_m[j]);
+      if (delta > rmin_) {
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "grains %zu and %zu overlap by %.3g m, more than the smallest grain radius %.3g m (coincident "
+                      "centres, or a time step or stiffness far outside the contact law's range)",
+                      i, j, delta, rmin_);
+        state_error(steps_, time_s_, buf);
+      }
+    }
+  }
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "a wall contact overlaps by %.3g m, more than the smallest grain radius %.3g m",
+                max_overlap_m_, rmin_);
+  state_error(steps_, time_s_, buf);
 }
 
 void Simulation::kick_drift() {
@@ -98,6 +157,7 @@ void Simulation::kick() {
 
 void Simulation::update_lists() {
   if (nlist_.needs_rebuild(grains_)) {
+    check_state();
     nlist_.build(grains_);
     wall_contacts_.select(nlist_, grains_, walls_);
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
 
 namespace drft::dem {
@@ -45,6 +46,17 @@ TimeStepChoice choose_time_step(const ContactLaw& law, const Particles& grains, 
     c.warning = buf;
   }
   return c;
+}
+
+void enforce_time_step(const TimeStepChoice& c, bool allow_coarse) {
+  if (allow_coarse || c.dt_s <= c.contact_time_s / 5.0) return;
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "time.dt_s = %.6g: larger than t_c/5 = %.3g s (t_c = %.3g s, the Hertz contact time of the smallest "
+                "grains at the run's largest speed), so a contact would take %.2g steps; use a smaller dt, 0 for "
+                "t_c/steps_per_contact, or set time.allow_coarse_dt to run it anyway",
+                c.dt_s, c.contact_time_s / 5.0, c.contact_time_s, c.steps_per_contact);
+  throw ConfigError("time.dt_s", buf);
 }
 
 }  // namespace drft::dem

@@ -99,6 +99,7 @@ int run_bed(const JobOptions& opts) {
   } else {
     bed = import_bed(job.import_path, job.import_options);
     const TimeStepChoice ts = choose_time_step(law, bed.grains, 0.1, job.deposit.dt_s, job.deposit.steps_per_contact);
+    enforce_time_step(ts, job.deposit.allow_coarse_dt);
     rep = settle_bed(bed, law, job.deposit.settle, ts.dt_s, progress_fn(bar));
     normalise_surface(bed);
   }
@@ -166,25 +167,10 @@ int run_impact_cmd(const JobOptions& opts) {
   bar.finish();
   warn(opts, r.dt_warning);
   write_trajectory_csv(opts.out_dir + "/trajectory.csv", r);
-  const double R = r.radius_m, ts = time_scale(r.gravity_mps2, R);
+  const double R = r.radius_m;
   const double particle_steps = static_cast<double>(r.steps) * static_cast<double>(bed.grains.size());
-  summary["outcome"] = to_string(r.outcome);
-  summary["reason"] = r.reason;
-  summary["inputs"] = {{"froude", r.froude}, {"speed_mps", r.speed_mps}, {"angle_deg", rad_to_deg(r.angle_rad)},
-                       {"gravity_mps2", r.gravity_mps2}, {"radius_m", R}, {"mass_kg", r.mass_kg},
-                       {"mass_per_length_kgpm", r.mass_per_length_kgpm}};
-  summary["max_depth_m"] = r.max_depth_m;
-  summary["max_depth_over_radius"] = r.max_depth_m / R;
-  summary["final_depth_over_radius"] = r.final_depth_m / R;
-  summary["x_at_max_depth_m"] = r.x_at_max_depth_m;
-  summary["first_contact_s"] = r.first_contact_s;
-  summary["end_time_s"] = r.end_time_s;
-  summary["end_time_scaled"] = r.end_time_s / ts;
-  summary["time_step"] = {{"dt_s", r.dt_s}, {"contact_time_s", r.contact_time_s},
-                          {"steps_per_contact", r.contact_time_s / r.dt_s}};
-  summary["stats"] = {{"steps", r.steps}, {"grains", bed.grains.size()}, {"wall_seconds", r.wall_seconds},
-                      {"particle_steps_per_s", r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0},
-                      {"frames", fw.written}};
+  summary.update(impact_result_json(r, bed.grains.size()));
+  summary["stats"]["frames"] = fw.written;
   summary["config"] = job.resolved;
   summary["metadata"] = run_metadata();
   write_file_atomic(opts.out_dir + "/summary.json", summary.dump(2) + "\n");
@@ -198,7 +184,8 @@ int run_impact_cmd(const JobOptions& opts) {
     if (fw.written > 0) std::printf(", %d frames in %s", fw.written, fw.dir.c_str());
     std::printf("\n");
   }
-  return kExitOk;
+  // A run whose clock stopped advancing is a runtime failure, not an outcome (docs/errors.md).
+  return r.reason.rfind("clock", 0) == 0 ? kExitRuntime : kExitOk;
 }
 
 int run_intrude(const JobOptions& opts) {
@@ -218,7 +205,7 @@ int run_intrude(const JobOptions& opts) {
   write_force_log_csv(opts.out_dir + "/force_log.csv", r, length);
   summary["body"] = job.plate ? "plate" : "disc";
   summary["samples"] = r.samples.size();
-  summary["time_step"] = {{"dt_s", r.dt_s}, {"contact_time_s", r.contact_time_s}};
+  summary["time_step"] = {{"dt_s", r.dt_s}, {"collision_duration_s", r.contact_time_s}};
   summary["stats"] = {{"steps", r.steps}, {"grains", bed.grains.size()}, {"wall_seconds", r.wall_seconds}};
   if (job.fit_depth_m) {
     const ForceSlope f = fit_force_slope(r, length, job.fit_depth_m->first, job.fit_depth_m->second);

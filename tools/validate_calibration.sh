@@ -8,7 +8,7 @@
 #     --also    a second medium for extra DRFT columns, e.g. WORK/alpha_table_medium.json (raw table)
 #     --out     output directory (default out/validation): one sub-directory per case and model, table.md
 # The DRFT projectile uses the DEM projectile's sphere mass (docs/calibration.md section 2); the DEM side
-# uses data/configs/dem_impact_paper.json (R = 8.075 mm, 2500 kg/m^3, dt 1e-5 s). DRFT_JOBS (default:
+# uses data/configs/dem_impact_paper_sphere.json (R = 8.075 mm, 2500 kg/m^3, dt 1e-5 s). DRFT_JOBS (default:
 # the number of cores) DEM impacts run at a time. Needs a built drft (tools/build.sh) and python3.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -42,7 +42,7 @@ for fr in 5 24; do for a in 20 45 70; do cases+=("${fr}_${a}"); done; done
 
 dem_case() {  # CASE
   local fr="${1%_*}" a="${1#*_}"
-  "$drft" dem impact "$root/data/configs/dem_impact_paper.json" -o "$out/dem_$1" -q --set "bed=$bed" \
+  "$drft" dem impact "$root/data/configs/dem_impact_paper_sphere.json" -o "$out/dem_$1" -q --set "bed=$bed" \
     --set "launch.froude=$fr" --set "launch.angle_deg=$a" --set output.frame_every_s=0 --set output.frames=none
 }
 drft_case() {  # CASE MEDIUM PREFIX

@@ -1,6 +1,7 @@
 // Impacts and driven intrusions on a small settled bed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "drft/common/units.hpp"
@@ -56,7 +57,28 @@ TEST(Impact, SlowSteepLaunchStops) {
   EXPECT_EQ(r.outcome, Outcome::FullStop) << r.reason;
   EXPECT_EQ(r.reason, "rest");
   EXPECT_GT(r.max_depth_m, 0.0);
-  // At rest: the speed criterion holds at the end.
+  // At rest (excursion rule): over the window after the end time the centre stays within 0.02 R
+  // and turns less than 0.02 rad, read off the recorded trajectory.
+  const double window = time_scale(9.81, r.radius_m);
+  double x0 = 1e9, x1 = -1e9, z0 = 1e9, z1 = -1e9, p0 = 1e9, p1 = -1e9;
+  int n = 0;
+  for (const auto& q : r.trajectory) {
+    if (q.t_s < r.end_time_s || q.t_s > r.end_time_s + window) continue;
+    x0 = std::min(x0, q.x_m), x1 = std::max(x1, q.x_m), z0 = std::min(z0, q.z_m), z1 = std::max(z1, q.z_m);
+    p0 = std::min(p0, q.phi_rad), p1 = std::max(p1, q.phi_rad);
+    ++n;
+  }
+  ASSERT_GT(n, 10);
+  EXPECT_GE(r.trajectory.back().t_s, r.end_time_s + window * (1 - 1e-9));
+  EXPECT_LT(std::hypot(x1 - x0, z1 - z0), 0.02 * r.radius_m);
+  EXPECT_LT(p1 - p0, 0.02);
+}
+
+TEST(Impact, SpeedRestRuleStillAvailable) {
+  ImpactSpec s = spec(2, 80);
+  s.outcome.rest_rule = RestRule::Speed;
+  const ImpactResult r = run_impact(small_bed(), law(), s);
+  EXPECT_EQ(r.reason, "rest");
   const auto& end = r.trajectory.back();
   const double vs = velocity_scale(9.81, r.radius_m);
   EXPECT_LT(std::hypot(end.vx_mps, end.vz_mps) + std::fabs(end.omega_radps) * r.radius_m, 0.01 * vs);

@@ -29,11 +29,11 @@ TEST(MassConvention, SlabDiscAndSphereMassesAreTheirClosedForms) {
   EXPECT_DOUBLE_EQ(per_metre_thickness(MassModel::Sphere, t), 1.0);
 }
 
-DepositSpec deposit(MassModel model, double density, int n = 150) {
+DepositSpec deposit(MassModel model, double density, int n = 150, double width = 15 * kD) {
   DepositSpec s;
   s.grain_count = n;
   s.mean_diameter_m = kD;
-  s.width_m = 15 * kD;
+  s.width_m = width;
   s.seed = 7;
   s.mass_model = model;
   s.density_kgpm3 = density;
@@ -131,7 +131,7 @@ TEST(MassConvention, SlabForcesAreReportedPerMetreOfThickness) {
 
 TEST(MassConvention, SlabProjectileMassAndItsPerMetreValue) {
   const ContactLaw law = soft_law();
-  const Bed bed = build_bed(deposit(MassModel::Slab, kRho), law);
+  const Bed bed = build_bed(deposit(MassModel::Slab, kRho, 150, 30 * kD), law);
   ImpactSpec s;
   s.projectile.radius_m = 2.5 * kD;
   s.launch.froude = 3;

@@ -56,6 +56,7 @@ struct DepositSpec {
   double gravity_mps2 = 9.81;
   double dt_s = 0.0;              // <= 0: from the contact time at the settling speed
   double steps_per_contact = 30.0;
+  bool allow_coarse_dt = false;   // run even when a given dt > t_c / 5
   SettleSpec settle;
 };
 

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "drft/common/config_reader.hpp"
 #include "drft/dem/bed.hpp"
 #include "drft/dem/bed_io.hpp"
 #include "drft/dem/contact_law.hpp"
@@ -67,6 +68,10 @@ struct IntrudeJob {
 BedJob read_bed_job(const nlohmann::json& root, const std::string& config_dir);
 ImpactJob read_impact_job(const nlohmann::json& root, const std::string& config_dir);
 IntrudeJob read_intrude_job(const nlohmann::json& root, const std::string& config_dir);
+
+// The `outcome` object of an impact or DEM map config (impact_outcome.hpp), and its resolved form.
+ImpactOutcomeOptions read_impact_outcome(ConfigReader& outcome);
+nlohmann::json to_json(const ImpactOutcomeOptions& options);
 
 // "earth" | "moon" | ... | number -> m/s^2 (ConfigError with the path otherwise).
 double read_gravity(const nlohmann::json& value, const std::string& path);

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "drft/dem/impact.hpp"
 #include "drft/dem/intrusion.hpp"
 #include "drft/dem/simulation.hpp"
@@ -17,6 +19,10 @@ namespace drft::dem {
 // t_s,x_m,z_m,phi_rad,vx_mps,vz_mps,omega_radps,t_scaled,x_over_radius,z_over_radius,froude
 // x is measured from the launch point, z is depth from the initial surface.
 void write_trajectory_csv(const std::string& path, const ImpactResult& r);
+
+// The results of an impact as summary.json keys (outcome, reason, inputs, depths, times, exit
+// state for ricochets, time step, stats); callers add the config, metadata and their own keys.
+nlohmann::json impact_result_json(const ImpactResult& r, std::size_t grains);
 
 // t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm,fx_per_length_npm,fz_per_length_npm,contacts
 void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m);

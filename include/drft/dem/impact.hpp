@@ -1,17 +1,10 @@
-// A projectile disc launched into a settled bed, classified with the
-// project's outcome rules (physics.md D11), depth measured from the bed's
-// initial surface z = 0 (z is depth, positive down).
+// A projectile disc launched into a settled bed and classified by the outcome rules for
+// grains (impact_outcome.hpp: docs/physics.md D11, D17), depth measured from the bed's initial
+// surface z = 0 (z is depth, positive down).
 //
-//   ricochet  : after touching grains, the disc has no grain contact, its lowest
-//               point is above the surface and it moves up (vz < 0), and its
-//               ballistic apex (lowest point) is >= ricochet_min_apex_over_radius R
-//   rest      : |v| + |omega| R < rest_speed_scaled sqrt(g R) for rest_dwell_scaled sqrt(R/g)
-//   at rest   : roll-out when final lowest-point depth <= kappa d_max AND the centre
-//               moved >= rollout_travel_over_radius R horizontally after d_max;
-//               full-stop otherwise
-//   bed edge  : the disc comes within 2 grain diameters of a side wall: classified
-//               like rest (reason "bed_edge")
-//   T_max     : unresolved (t_max_scaled sqrt(R/g))
+// Preconditions (checked before the run, ConfigError naming the key): the launch point lies
+// inside the bed, its centre more than R + 2 grain diameters from each side wall (the bed_edge
+// margin), above the surface; a given time step is at most t_c / 5 unless allow_coarse_dt.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +15,7 @@
 
 #include "drft/common/outcome.hpp"
 #include "drft/dem/bed.hpp"
+#include "drft/dem/impact_outcome.hpp"
 #include "drft/dem/simulation.hpp"
 
 namespace drft::dem {
@@ -42,21 +36,13 @@ struct ImpactLaunch {
   double spin_radps = 0.0;
 };
 
-struct ImpactOutcomeOptions {
-  double kappa = 0.5;
-  double rollout_travel_over_radius = 2.0;
-  double rest_speed_scaled = 1e-2;
-  double rest_dwell_scaled = 1.0;
-  double ricochet_min_apex_over_radius = 0.0;
-  double t_max_scaled = 100.0;
-};
-
 struct ImpactSpec {
   ProjectileSpec projectile;
   ImpactLaunch launch;
   ImpactOutcomeOptions outcome;
   double dt_s = 0.0;                  // <= 0: t_c / steps_per_contact at the launch speed
   double steps_per_contact = 30.0;
+  bool allow_coarse_dt = false;       // run even when dt > t_c / 5
   int sample_every_steps = 10;        // trajectory sampling
 };
 
@@ -67,17 +53,22 @@ struct TrajectorySample {
 
 struct ImpactResult {
   Outcome outcome = Outcome::Unresolved;
-  std::string reason;                  // ricochet | rest | bed_edge | t_max
+  std::string reason;                  // ricochet | rest | bed_edge | t_max | clock
   double speed_mps = 0.0, froude = 0.0, angle_rad = 0.0, gravity_mps2 = 0.0;
   double radius_m = 0.0;
   double mass_kg = 0.0;                // the projectile body (slab, disc or sphere) [kg]
   double mass_per_length_kgpm = 0.0;   // per metre of thickness (the DRFT's mass_per_length_kgpm)
-  double dt_s = 0.0, contact_time_s = 0.0;
+  double dt_s = 0.0;
+  double collision_duration_s = 0.0;   // Hertz duration of a smallest-grain contact at the launch speed
   std::string dt_warning;
   double first_contact_s = -1.0, end_time_s = 0.0;
   double max_depth_m = 0.0;            // lowest point, from the initial surface
   double x_at_max_depth_m = 0.0;
-  double final_depth_m = 0.0;
+  double final_depth_m = 0.0;          // at the end time (rest: the rest window's start)
+  double final_x_m = 0.0;
+  double launch_x_m = 0.0;             // centre at t = 0
+  double exit_speed_mps = 0.0;         // ricochet: speed and angle above the horizontal at the exit
+  double exit_angle_deg = 0.0;
   std::int64_t steps = 0;
   double wall_seconds = 0.0;
   std::vector<TrajectorySample> trajectory;
@@ -89,7 +80,13 @@ struct ImpactCallbacks {
   ProgressFn progress;                           // (t, t_max)
 };
 
-// Runs one impact on a copy of the bed's state; `bed` is not modified.
+// The launch x of the centre: spec.launch.x_m, or the left wall + 0.2 of the bed width.
+double launch_x_m(const Bed& bed, const ImpactSpec& spec);
+// Throws ConfigError (launch.x_m, time.dt_s) when the run would be meaningless (see above).
+void check_impact_preconditions(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec);
+
+// Runs one impact on a copy of the bed's state; `bed` is not modified. Checks the
+// preconditions first; throws DemStateError when the state becomes unphysical.
 ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec,
                         const ImpactCallbacks& callbacks = {});
 

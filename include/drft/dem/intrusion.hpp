@@ -36,6 +36,7 @@ struct PlateSpec {
   double travel_m = 0.03;            // path length driven along gamma
   double dt_s = 0.0;                 // <= 0: from the contact time
   double steps_per_contact = 30.0;
+  bool allow_coarse_dt = false;      // run even when a given dt > t_c / 5
   int sample_every_steps = 100;
 };
 
@@ -49,6 +50,7 @@ struct DiscIntrusionSpec {
   double travel_m = 0.02;
   double dt_s = 0.0;
   double steps_per_contact = 30.0;
+  bool allow_coarse_dt = false;
   int sample_every_steps = 100;
 };
 

@@ -44,7 +44,8 @@ class NeighborList {
   double horizon_s() const { return horizon_s_; }
   // Build from scratch, carrying over history of pairs present in the old list.
   void build(const Particles& p);
-  // True when some grain has moved more than its allowance since the last build.
+  // True when some grain has moved more than its allowance since the last build (or has a
+  // non-finite position, so that the caller's state check runs before any rebuild).
   bool needs_rebuild(const Particles& p) const;
   // Allowances of the last build (>= skin/2) and their maximum.
   const std::vector<double>& allowance() const { return allowance_; }

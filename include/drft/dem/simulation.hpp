@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "drft/common/error.hpp"
 #include "drft/dem/bodies.hpp"
 #include "drft/dem/contact_law.hpp"
 #include "drft/dem/neighbor_list.hpp"
@@ -20,6 +21,13 @@
 #include "drft/dem/walls.hpp"
 
 namespace drft::dem {
+
+// The state of a run became unphysical (non-finite numbers, grains passing through each other):
+// the run fails (exit status 3; in a campaign, that case only).
+class DemStateError : public SolverError {
+ public:
+  using SolverError::SolverError;
+};
 
 struct SimulationOptions {
   double gravity_mps2 = 9.81;  // along +z
@@ -45,6 +53,9 @@ class Simulation {
   int add_disc(const DiscBody& disc);
   int add_plate(const PlateBody& plate);
 
+  // One velocity-Verlet step. Throws DemStateError when the state becomes unphysical: a
+  // non-finite position or velocity (checked before every neighbour-list rebuild, which any
+  // non-finite position triggers) or an overlap larger than the smallest grain radius (every step).
   void step();
   void run_steps(std::int64_t n) { for (std::int64_t k = 0; k < n; ++k) step(); }
 
@@ -97,6 +108,8 @@ class Simulation {
     BodyNeighbors nb;
   };
 
+  void check_state() const;
+  void check_overlap() const;
   void kick_drift();
   void kick();
   void update_lists();
@@ -119,6 +132,7 @@ class Simulation {
   NeighborList nlist_;
   WallContacts wall_contacts_;
   double rmax_ = 0.0;           // largest grain radius
+  double rmin_ = 0.0;           // smallest grain radius (overlap bound)
   std::vector<int> body_ids_;   // scratch for body candidate searches
   std::vector<DiscEntry> discs_;
   std::vector<PlateEntry> plates_;

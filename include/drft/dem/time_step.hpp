@@ -4,7 +4,7 @@
 // normal approach speed (the prefactor is 3.2145 (15/16)^(2/5), checked by the
 // HertzContact test against direct integration). Hooke: t_c = pi sqrt(m_eff/k).
 // The step is t_c / steps_per_contact (30 by default); runs warn when a given
-// dt is larger than t_c / 20.
+// dt is larger than t_c / 20 and refuse one above t_c / 5 (enforce_time_step).
 #pragma once
 
 #include <string>
@@ -31,5 +31,9 @@ struct TimeStepChoice {
 // dt_given_s <= 0: choose t_c / steps_per_contact.
 TimeStepChoice choose_time_step(const ContactLaw& law, const Particles& grains, double speed_mps,
                                 double dt_given_s, double steps_per_contact = 30.0);
+
+// A given time step above t_c / 5 resolves a contact with fewer than 5 steps, which no contact law
+// survives: refused with a ConfigError naming time.dt_s, unless allow_coarse (time.allow_coarse_dt).
+void enforce_time_step(const TimeStepChoice& choice, bool allow_coarse);
 
 }  // namespace drft::dem

@@ -34,7 +34,7 @@ struct OutcomeOptions {
   double kappa = 0.5;                         // roll-out: final depth <= kappa * d_max
   double rollout_travel_over_radius = 2.0;    // roll-out: centre travel after d_max >= this * R
   double rest_speed_scaled = 1e-2;            // rest: |v_c| + |omega| R < this * sqrt(gR) (D12)
-  double ricochet_min_apex_over_radius = 0.0; // ricochet guard: apex height above surface / R
+  double ricochet_min_apex_over_radius = 0.3; // ricochet guard: apex of the lowest point above the surface / R (D17)
 };
 
 struct LaunchSpec {
