@@ -112,15 +112,6 @@ nlohmann::json to_json(const ImpactOutcomeOptions& o) {
           {"t_max_scaled", o.t_max_scaled}};
 }
 
-double read_gravity(const nlohmann::json& v, const std::string& path) {
-  if (v.is_string()) {
-    if (const auto g = gravity_preset(v.get<std::string>())) return *g;
-    throw ConfigError(path, path + " = " + json_brief(v) + ": unknown gravity preset; valid: " +
-                                gravity_preset_names() + ", or a number [m/s^2]");
-  }
-  return ConfigReader::check_number(v, path, Range::open(0.0, 1e3, "m/s^2"));
-}
-
 BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
   ConfigReader root(root_json, "");
   BedJob job;

@@ -5,15 +5,6 @@
 
 namespace drft {
 
-double read_gravity(const Json& value, const std::string& path) {
-  if (value.is_string()) {
-    if (auto g = gravity_preset(value.get<std::string>())) return *g;
-    throw ConfigError(path, path + " = " + json_brief(value) + ": unknown gravity preset; valid: " +
-                                gravity_preset_names() + ", or a number [m/s^2]");
-  }
-  return ConfigReader::check_number(value, path, Range::open(0.0, 1e3, "m/s^2"));
-}
-
 Projectile read_projectile(ConfigReader& r) {
   Projectile p;
   p.radius_m = r.number("radius_m", p.radius_m, Range::open(0.0, 100.0, "m"));

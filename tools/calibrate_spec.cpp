@@ -117,7 +117,7 @@ CalibrationSpec read_calibration_spec(const json& root_json, const std::string& 
     }
     bool grav = false;
     if (auto gc = check_section(*c, "gravity", grav)) {
-      if (const json* v = gc->raw("gravity")) s.gravity.gravity_mps2 = dem::read_gravity(*v, gc->path_of("gravity"));
+      if (const json* v = gc->raw("gravity")) s.gravity.gravity_mps2 = read_gravity(*v, gc->path_of("gravity"));
       if (const json* v = gc->raw("points_deg")) {
         const std::string path = gc->path_of("points_deg");
         if (!v->is_array() || v->empty()) throw ConfigError(path, path + ": must be a non-empty array of [beta, gamma]");

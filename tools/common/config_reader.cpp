@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "drft/common/units.hpp"
+
 namespace drft {
 namespace {
 
@@ -275,6 +277,15 @@ void apply_override(Json& root, const std::string& assignment) {
     if (node->is_null()) *node = Json::object();
     start = dot + 1;
   }
+}
+
+double read_gravity(const Json& value, const std::string& path) {
+  if (value.is_string()) {
+    if (const auto g = gravity_preset(value.get<std::string>())) return *g;
+    throw ConfigError(path, path + " = " + json_brief(value) + ": unknown gravity preset; valid: " +
+                                gravity_preset_names() + ", or a number [m/s^2]");
+  }
+  return ConfigReader::check_number(value, path, Range::open(0.0, 1e3, "m/s^2"));
 }
 
 }  // namespace drft

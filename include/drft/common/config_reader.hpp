@@ -85,6 +85,10 @@ class ConfigReader {
   std::set<std::string> known_;
 };
 
+// A gravity: "earth" | "moon" | "mars" | "bennu" | "ceres" | a number in (0, 1000) [m/s^2]
+// (ConfigError naming `path` otherwise).
+double read_gravity(const Json& value, const std::string& path);
+
 // Read a JSON file. Errors: "FILE: cannot open ..." or "FILE: JSON parse error at line L, column C: ...".
 Json load_json_file(const std::string& file);
 // Parse JSON text; `origin` names it in messages.

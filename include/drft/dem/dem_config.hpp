@@ -73,7 +73,5 @@ IntrudeJob read_intrude_job(const nlohmann::json& root, const std::string& confi
 ImpactOutcomeOptions read_impact_outcome(ConfigReader& outcome);
 nlohmann::json to_json(const ImpactOutcomeOptions& options);
 
-// "earth" | "moon" | ... | number -> m/s^2 (ConfigError with the path otherwise).
-double read_gravity(const nlohmann::json& value, const std::string& path);
 
 }  // namespace drft::dem

@@ -12,9 +12,6 @@ namespace drft {
 
 class ConfigReader;
 
-// "earth" | "moon" | "mars" | "bennu" | "ceres" | number > 0 [m/s^2].
-double read_gravity(const nlohmann::json& value, const std::string& path);
-
 Projectile read_projectile(ConfigReader& r);        // projectile { radius_m, density_kgpm3 | mass_per_length_kgpm, inertia_factor }
 SolverOptions read_solver_options(ConfigReader& r);  // solver { method, rtol, atol_scaled, ... integration {...} }
 OutcomeOptions read_outcome_options(ConfigReader& r);

@@ -8,31 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "drft/campaign/map_axes.hpp"
 #include "drft/campaign/map_builder.hpp"
-#include "drft/campaign/map_debug.hpp"
-#include "drft/campaign/map_grid.hpp"
 #include "drft/solver/impact.hpp"
 
 namespace drft {
 
-struct MapSpec {
-  std::vector<double> gravities_mps2;   // one map panel per entry [m/s^2]
-  std::vector<std::string> gravity_labels;  // preset name or "" for a number
-  AxisSpec froude;                      // Fr axis (x)
-  AxisSpec angle_deg;                   // launch-angle axis (y) [deg]
-  // When the Fr axis was given as launch speeds: the speeds [m/s] hold at this gravity and are
-  // converted to Fr with it, so every gravity maps the same Fr grid (0 when given as froude).
-  double speed_reference_gravity_mps2 = 0;
-  AxisSpec speed_mps;                   // as given (only when speed_reference_gravity_mps2 > 0)
+// The axes (gravities, Fr, angle: map_axes.hpp) and what the DRFT adds.
+struct MapSpec : MapAxes {
   RefineOptions refine;
   MapDebugOptions debug;
   ImpactSpec base;                      // projectile, medium, solver, outcome (launch unused)
 };
-
-// The grid of a spec: its gravities, Fr axis and angle axis.
-MapGrid map_grid(const MapSpec& spec);
-
-inline constexpr double kMaxCellsWithoutForce = 1e7;
 
 // Read a whole `drft map` config. `force` lifts the 1e7-cell limit. Errors are ConfigError naming the path.
 MapSpec read_map_config(const nlohmann::json& root, const std::string& config_dir, bool force);
