@@ -1,5 +1,6 @@
 #include "drft/solver/map_evaluator.hpp"
 
+#include <cmath>
 #include <memory>
 
 #include "drft/common/error.hpp"
@@ -14,6 +15,12 @@ MapRow row_from_result(const ImpactResult& r) {
   row.end_time_scaled = r.end_time_scaled;
   row.steps = r.stats.steps;
   row.wall_seconds = r.stats.wall_seconds;
+  row.final_depth_over_radius = r.final_state.depth();
+  row.travel_over_radius = r.final_state.x - r.x_at_max_depth;
+  if (r.outcome == Outcome::Ricochet) {  // the final state is the one at the surface exit
+    row.exit_froude = std::hypot(r.final_state.vx, r.final_state.vz);
+    row.exit_angle_deg = rad_to_deg(std::atan2(-r.final_state.vz, r.final_state.vx));
+  }
   if (r.outcome != Outcome::Unresolved) {
     row.status = RowStatus::Ok;
   } else {

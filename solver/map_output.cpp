@@ -5,7 +5,7 @@
 namespace drft {
 
 MapCsvWriter::MapCsvWriter(const std::string& path, double radius_m) : file_(path), radius_m_(radius_m) {
-  file_.stream() << map_csv_header() << '\n';
+  file_.stream() << map_csv_header() << ',' << map_csv_tail_header() << '\n';
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "map_render.hpp"
 
+#include <algorithm>
+
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -128,11 +130,12 @@ void draw_panel(cairo_t* cr, const PlotRect& p, const MapPicture& pic, std::size
   if (g < pic.panel_titles.size()) text(cr, pic.panel_titles[g], p.x + p.w / 2, p.y - 12, 16, 0.5, 0.0);
 }
 
-void draw_legend(cairo_t* cr, const PictureLayout& layout) {
-  const std::pair<CellCode, const char*> items[] = {{CellCode::FullStop, "full-stop"},
-                                                    {CellCode::RollOut, "roll-out"},
-                                                    {CellCode::Ricochet, "ricochet"},
-                                                    {CellCode::Failed, "unresolved / failed"}};
+void draw_legend(cairo_t* cr, const PictureLayout& layout, bool with_mixed) {
+  std::vector<std::pair<CellCode, const char*>> items = {{CellCode::FullStop, "full-stop"},
+                                                         {CellCode::RollOut, "roll-out"},
+                                                         {CellCode::Ricochet, "ricochet"},
+                                                         {CellCode::Failed, "unresolved / failed"}};
+  if (with_mixed) items.push_back({CellCode::Mixed, "mixed (repeats disagree)"});
   double x = kLeft;
   const double y = layout.height - 34;
   for (const auto& it : items) {
@@ -156,7 +159,8 @@ void draw(cairo_t* cr, const MapPicture& pic, const PictureLayout& layout) {
   cairo_set_source_rgb(cr, 0, 0, 0);
   text(cr, pic.heading, layout.width / 2.0, 22, 17, 0.5, 0.5);
   for (std::size_t g = 0; g < layout.panels.size(); ++g) draw_panel(cr, layout.panels[g], pic, g);
-  draw_legend(cr, layout);
+  const bool mixed = std::find(pic.codes->begin(), pic.codes->end(), CellCode::Mixed) != pic.codes->end();
+  draw_legend(cr, layout, mixed);
 }
 
 cairo_status_t write_to_stream(void* closure, const unsigned char* data, unsigned int length) {
@@ -196,6 +200,7 @@ void outcome_colour(CellCode c, double& r, double& g, double& b) {
     case CellCode::Ricochet: r = 1, g = 1, b = 1; return;
     case CellCode::Unresolved:
     case CellCode::Failed: r = 220.0 / 255, g = 20.0 / 255, b = 20.0 / 255; return;  // #dc1414
+    case CellCode::Mixed: r = 150.0 / 255, g = 150.0 / 255, b = 150.0 / 255; return;  // #969696
     case CellCode::Unknown: r = g = b = 0.6; return;
   }
   r = g = b = 0.6;

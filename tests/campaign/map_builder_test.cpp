@@ -121,7 +121,7 @@ TEST(MapBuilder, AFailingCaseIsWrittenWithItsReasonAndTheMapGoesOn) {
   const Collected r = build(grid, test::factory_of(evaluator), 2);
   EXPECT_EQ(r.result.failed, 1u);
   EXPECT_EQ(r.result.codes[bad], CellCode::Failed);
-  EXPECT_NE(r.csv.find(",unresolved,,,,failed: CVODE flag -4; convergence failure\n"), std::string::npos) << r.csv;
+  EXPECT_NE(r.csv.find(",unresolved,,,,failed: CVODE flag -4; convergence failure,,,,\n"), std::string::npos) << r.csv;
   std::size_t lines = 0;
   for (char ch : r.csv) lines += ch == '\n';
   EXPECT_EQ(lines, 30u);

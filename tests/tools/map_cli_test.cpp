@@ -56,7 +56,7 @@ TEST(MapCli, AFailedCaseIsReportedAndTheMapCompletes) {
   const auto rows = csv_rows(slurp(dir + "/out/map.csv"));
   ASSERT_EQ(rows.size(), 40u);
   const std::size_t bad = (1 * 4 + 2) * 5 + 3;  // gravity 1, angle 2, Fr 3
-  ASSERT_EQ(rows[bad].size(), 9u);
+  ASSERT_EQ(rows[bad].size(), 13u);
   EXPECT_EQ(rows[bad][4], "unresolved");
   EXPECT_EQ(rows[bad][8], "failed: injected failure (map.debug.fail_cells)");
   for (std::size_t k = 0; k < rows.size(); ++k) {

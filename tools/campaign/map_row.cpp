@@ -37,9 +37,23 @@ std::string cell_code_name(CellCode c) {
     case CellCode::FullStop: return "full_stop";
     case CellCode::Unresolved: return "unresolved";
     case CellCode::Failed: return "failed";
+    case CellCode::Mixed: return "mixed";
     case CellCode::Unknown: return "unknown";
   }
   return "unknown";
+}
+
+CellCode combine_repeats(const CellCode* codes, std::size_t n) {
+  if (n == 0) return CellCode::Unknown;
+  bool same = true, failed = false, unresolved = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    same = same && codes[k] == codes[0];
+    failed = failed || codes[k] == CellCode::Failed || codes[k] == CellCode::Unknown;
+    unresolved = unresolved || codes[k] == CellCode::Unresolved;
+  }
+  if (same) return codes[0];
+  if (failed) return CellCode::Failed;
+  return unresolved ? CellCode::Unresolved : CellCode::Mixed;
 }
 
 Outcome outcome_of(CellCode c) {
@@ -70,6 +84,8 @@ const char* map_csv_header() {
   return "gravity_mps2,froude,angle_deg,speed_mps,outcome,max_depth_over_radius,end_time_scaled,steps,status";
 }
 
+const char* map_csv_tail_header() { return "exit_froude,exit_angle_deg,final_depth_over_radius,travel_over_radius"; }
+
 namespace {
 std::string clean_reason(const std::string& reason) {
   std::string s = reason;
@@ -96,6 +112,23 @@ std::string status_field(const MapRow& row) {
 }
 
 void write_csv_row(std::ostream& out, const MapCase& c, double radius_m, const MapRow& row) {
+  write_csv_fields(out, c, radius_m, row);
+  out << ',';
+  write_csv_tail(out, row);
+}
+
+void write_csv_tail(std::ostream& out, const MapRow& row) {
+  put_number(out, "%.8g", row.exit_froude);
+  out << ',';
+  put_number(out, "%.8g", row.exit_angle_deg);
+  out << ',';
+  put_number(out, "%.8g", row.final_depth_over_radius);
+  out << ',';
+  put_number(out, "%.8g", row.travel_over_radius);
+  out << '\n';
+}
+
+void write_csv_fields(std::ostream& out, const MapCase& c, double radius_m, const MapRow& row) {
   put_number(out, "%.10g", c.gravity_mps2);
   out << ',';
   put_number(out, "%.10g", c.froude);
@@ -109,14 +142,15 @@ void write_csv_row(std::ostream& out, const MapCase& c, double radius_m, const M
   put_number(out, "%.8g", row.end_time_scaled);
   out << ',';
   if (row.steps >= 0) out << row.steps;
-  out << ',' << status_field(row) << '\n';
+  out << ',' << status_field(row);
 }
 
 std::string checkpoint_line(CellIndex cell, const MapRow& row) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%llu %d %d %ld %.17g %.17g %.6g ", static_cast<unsigned long long>(cell),
-                static_cast<int>(row.outcome), static_cast<int>(row.status), row.steps, row.max_depth_over_radius,
-                row.end_time_scaled, row.wall_seconds);
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%llu %d %d %ld %.17g %.17g %.6g %.17g %.17g %.17g %.17g ",
+                static_cast<unsigned long long>(cell), static_cast<int>(row.outcome), static_cast<int>(row.status),
+                row.steps, row.max_depth_over_radius, row.end_time_scaled, row.wall_seconds, row.exit_froude,
+                row.exit_angle_deg, row.final_depth_over_radius, row.travel_over_radius);
   std::string reason = clean_reason(row.reason);
   return std::string(buf) + "|" + reason + "|\n";
 }
@@ -126,11 +160,17 @@ bool parse_checkpoint_line(const std::string& line, CellIndex& cell, MapRow& row
   unsigned long long c = 0;
   int outcome = 0, status = 0, consumed = 0;
   long steps = 0;
-  char depth[48], end[48], wall[48];
+  char depth[48], end[48], wall[48], extra[4][48];
   if (std::sscanf(line.c_str(), "%llu %d %d %ld %47s %47s %47s %n", &c, &outcome, &status, &steps, depth, end, wall,
                   &consumed) != 7) {
     return false;
   }
+  // The current format has four more numbers before the reason; the earlier one goes straight to it.
+  int more = 0;
+  const bool has_extra = line[static_cast<std::size_t>(consumed)] != '|' &&
+                         std::sscanf(line.c_str() + consumed, "%47s %47s %47s %47s %n", extra[0], extra[1], extra[2],
+                                     extra[3], &more) == 4;
+  if (has_extra) consumed += more;
   if (outcome < 0 || outcome > 3 || status < 0 || status > 3) return false;
   const auto open = static_cast<std::size_t>(consumed);
   if (open >= line.size() || line[open] != '|' || line.find('|', open + 1) != line.size() - 1) return false;
@@ -142,6 +182,12 @@ bool parse_checkpoint_line(const std::string& line, CellIndex& cell, MapRow& row
   row.max_depth_over_radius = std::strtod(depth, nullptr);
   row.end_time_scaled = std::strtod(end, nullptr);
   row.wall_seconds = std::strtod(wall, nullptr);
+  if (has_extra) {
+    row.exit_froude = std::strtod(extra[0], nullptr);
+    row.exit_angle_deg = std::strtod(extra[1], nullptr);
+    row.final_depth_over_radius = std::strtod(extra[2], nullptr);
+    row.travel_over_radius = std::strtod(extra[3], nullptr);
+  }
   row.reason = line.substr(open + 1, line.size() - open - 2);
   return true;
 }
