@@ -1,9 +1,9 @@
 # drft_dem: 2D soft-disc DEM (contact law, neighbour lists, beds, intruders).
-# Depends only on drft_common, never on the solver.
+# Depends on drft_common and the campaign engine (DEM maps), never on the solver.
 file(GLOB DRFT_DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(DRFT_DEM_SOURCES)
   add_library(drft_dem STATIC ${DRFT_DEM_SOURCES})
-  target_link_libraries(drft_dem PUBLIC drft_common)
+  target_link_libraries(drft_dem PUBLIC drft_common drft_campaign)
 else()
   add_library(drft_dem INTERFACE)
   target_link_libraries(drft_dem INTERFACE drft_common)

@@ -1,5 +1,7 @@
 #include "drft/dem/dem_config.hpp"
 
+#include "drft/dem/dem_map.hpp"
+
 #include <filesystem>
 
 #include "drft/common/config_reader.hpp"
@@ -31,11 +33,6 @@ SettleSpec read_settle(ConfigReader& r, SettleSpec s) {
   s.check_every_s = r.number("check_every_s", s.check_every_s, Range::non_negative("s"));
   r.finish();
   return s;
-}
-
-nlohmann::json to_json(const SettleSpec& s) {
-  return {{"ke_fraction", s.ke_fraction}, {"min_time_s", s.min_time_s}, {"max_time_s", s.max_time_s},
-          {"check_every_s", s.check_every_s}};
 }
 
 void read_time(ConfigReader& root, double& dt, double& steps_per_contact, bool& allow_coarse,
@@ -82,6 +79,11 @@ SettleSpec relax_defaults() {
 }
 
 }  // namespace
+
+nlohmann::json to_json(const SettleSpec& s) {
+  return {{"ke_fraction", s.ke_fraction}, {"min_time_s", s.min_time_s}, {"max_time_s", s.max_time_s},
+          {"check_every_s", s.check_every_s}};
+}
 
 ImpactOutcomeOptions read_impact_outcome(ConfigReader& r) {
   ImpactOutcomeOptions o;
@@ -185,6 +187,16 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
 
 namespace {
 
+void read_projectile(ConfigReader& root, ProjectileSpec& p, nlohmann::json& res) {
+  if (auto r = root.optional_object("projectile")) {
+    p.radius_m = r->number("radius_m", p.radius_m, Range::open(0.0, 100.0, "m"));
+    p.density_kgpm3 = r->number("density_kgpm3", p.density_kgpm3, Range::open(0.0, 1e6, "kg/m^3"));
+    p.inertia_factor = r->number("inertia_factor", p.inertia_factor, Range::open_closed(0.0, 1.0));
+    r->finish();
+  }
+  res["projectile"] = {{"radius_m", p.radius_m}, {"density_kgpm3", p.density_kgpm3}, {"inertia_factor", p.inertia_factor}};
+}
+
 void read_bed_ref(ConfigReader& root, const std::string& dir, std::string& bed_path,
                   std::optional<double>& gravity, SettleSpec& relax, nlohmann::json& res) {
   bed_path = resolve_path(root.require_string("bed"), dir);
@@ -204,14 +216,7 @@ ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& di
   job.contact = read_contact(root, res);
   read_bed_ref(root, dir, job.bed_path, job.gravity_mps2, job.relax, res);
   ImpactSpec& s = job.impact;
-  if (auto p = root.optional_object("projectile")) {
-    s.projectile.radius_m = p->number("radius_m", s.projectile.radius_m, Range::open(0.0, 100.0, "m"));
-    s.projectile.density_kgpm3 = p->number("density_kgpm3", s.projectile.density_kgpm3, Range::open(0.0, 1e6, "kg/m^3"));
-    s.projectile.inertia_factor = p->number("inertia_factor", s.projectile.inertia_factor, Range::open_closed(0.0, 1.0));
-    p->finish();
-  }
-  res["projectile"] = {{"radius_m", s.projectile.radius_m}, {"density_kgpm3", s.projectile.density_kgpm3},
-                       {"inertia_factor", s.projectile.inertia_factor}};
+  read_projectile(root, s.projectile, res);
   ConfigReader l = root.object("launch");
   s.launch.froude = l.optional_number("froude", Range::open(0.0, 1e4));
   s.launch.speed_mps = l.optional_number("speed_mps", Range::open(0.0, 1e4, "m/s"));
@@ -297,6 +302,101 @@ IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& 
   job.plate_spec.sample_every_steps = job.disc_spec.sample_every_steps = job.output.sample_every_steps;
   root.finish();
   return job;
+}
+
+namespace {
+
+void read_map_bed(ConfigReader& root, const std::string& dir, DemMapSpec& spec) {
+  const Json* bed = root.raw("bed");
+  if (bed == nullptr) root.fail("bed", "required: a bed file, or {\"config\": a drft dem bed config}");
+  if (bed->is_string()) {
+    spec.bed_path = resolve_path(bed->get<std::string>(), dir);
+    spec.resolved["bed"] = spec.bed_path;
+    return;
+  }
+  if (!bed->is_object()) root.fail("bed", "must be a bed file name or {\"config\": a drft dem bed config}");
+  ConfigReader b = root.object("bed");
+  spec.bed_config_path = resolve_path(b.require_string("config"), dir);
+  b.finish();
+  spec.resolved["bed"] = {{"config", spec.bed_config_path}};
+}
+
+void read_map_launch(ConfigReader& root, ImpactLaunch& l, nlohmann::json& res) {
+  if (auto r = root.optional_object("launch")) {
+    l.height_over_radius = r->number("height_over_radius", 0.0, Range::closed(0.0, 1e3));
+    l.x_m = r->optional_number("x_m", Range::any("m"));
+    l.spin_radps = r->number("spin_radps", 0.0, Range::any("rad/s"));
+    r->finish();
+  }
+  res["launch"] = {{"height_over_radius", l.height_over_radius}, {"spin_radps", l.spin_radps}};
+  if (l.x_m) res["launch"]["x_m"] = *l.x_m;
+}
+
+void read_positions(ConfigReader& map, DemMapSpec& spec) {
+  if (auto p = map.optional_object("positions")) {
+    spec.positions = static_cast<int>(p->integer("count", spec.positions, 1, 100));
+    spec.position_spacing_grain_diameters =
+        p->number("spacing_grain_diameters", spec.position_spacing_grain_diameters, Range::closed(0.0, 1e4));
+    p->finish();
+  }
+}
+
+void read_map_output(ConfigReader& root, DemMapSpec& spec) {
+  spec.collapse_cases = {{5, 20}, {5, 45}, {5, 70}, {24, 20}, {24, 45}, {24, 70}};
+  if (auto o = root.optional_object("output")) {
+    spec.impact.sample_every_steps =
+        static_cast<int>(o->integer("sample_every_steps", spec.impact.sample_every_steps, 1, 1000000));
+    spec.case_trajectories = o->boolean("case_trajectories", spec.case_trajectories);
+    if (const Json* cc = o->raw("collapse_cases")) {
+      const std::string path = o->path_of("collapse_cases");
+      if (!cc->is_array()) o->fail("collapse_cases", "must be a list of [froude, angle_deg] pairs");
+      spec.collapse_cases.clear();
+      for (std::size_t k = 0; k < cc->size(); ++k) {
+        const std::string p = path + "[" + std::to_string(k) + "]";
+        const Json& c = (*cc)[k];
+        if (!c.is_array() || c.size() != 2) throw ConfigError(p, p + " = " + json_brief(c) + ": must be [froude, angle_deg]");
+        spec.collapse_cases.push_back({ConfigReader::check_number(c[0], p + "[0]", Range::open_closed(0.0, 1e3)),
+                                       ConfigReader::check_number(c[1], p + "[1]", Range::open_closed(0.0, 90.0, "deg"))});
+      }
+    }
+    o->finish();
+  }
+  spec.resolved["output"] = {{"sample_every_steps", spec.impact.sample_every_steps},
+                             {"case_trajectories", spec.case_trajectories},
+                             {"collapse_cases", spec.collapse_cases}};
+}
+
+}  // namespace
+
+DemMapSpec read_dem_map_config(const nlohmann::json& root_json, const std::string& dir, bool force) {
+  ConfigReader root(root_json, "");
+  DemMapSpec spec;
+  nlohmann::json& res = spec.resolved;
+  root.string("description", "");
+  spec.contact = read_contact(root, res);
+  read_map_bed(root, dir, spec);
+  read_projectile(root, spec.impact.projectile, res);
+  read_map_gravities(root.raw("gravity"), spec);
+  res["gravity"] = spec.gravities_mps2;
+  res["gravity_labels"] = spec.gravity_labels;
+  ConfigReader map = root.object("map");
+  read_map_axes(map, spec.impact.projectile.radius_m, spec);
+  read_positions(map, spec);
+  if (auto d = map.optional_object("debug")) spec.debug = read_map_debug(*d);
+  map.finish();
+  res["map"] = map_axes_to_json(spec);
+  res["map"]["positions"] = {{"count", spec.positions}, {"spacing_grain_diameters", spec.position_spacing_grain_diameters}};
+  read_map_launch(root, spec.impact.launch, res);
+  spec.relax = relax_defaults();
+  if (auto s = root.optional_object("relax")) spec.relax = read_settle(*s, spec.relax);
+  res["relax"] = to_json(spec.relax);
+  if (auto r = root.optional_object("outcome")) spec.impact.outcome = read_impact_outcome(*r);
+  res["outcome"] = to_json(spec.impact.outcome);
+  read_time(root, spec.impact.dt_s, spec.impact.steps_per_contact, spec.impact.allow_coarse_dt, res);
+  read_map_output(root, spec);
+  root.finish();
+  check_cell_limit(spec, force);
+  return spec;
 }
 
 }  // namespace drft::dem

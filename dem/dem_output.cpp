@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "drft/common/atomic_file.hpp"
@@ -57,7 +59,7 @@ std::vector<FrameAtom> frame_atoms(const Simulation& sim) {
 void write_trajectory_csv(const std::string& path, const ImpactResult& r) {
   std::string s = "t_s,x_m,z_m,phi_rad,vx_mps,vz_mps,omega_radps,t_scaled,x_over_radius,z_over_radius,froude\n";
   const double R = r.radius_m, ts = time_scale(r.gravity_mps2, R), vs = velocity_scale(r.gravity_mps2, R);
-  const double x0 = r.trajectory.empty() ? 0.0 : r.trajectory.front().x_m;
+  const double x0 = r.launch_x_m;  // x from the nominal launch point
   for (const auto& q : r.trajectory) {
     const double x = q.x_m - x0;
     put(s, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", q.t_s, x, q.z_m, q.phi_rad, q.vx_mps, q.vz_mps, q.omega_radps);
@@ -79,7 +81,8 @@ nlohmann::json impact_result_json(const ImpactResult& r, std::size_t grains) {
                  {"radius_m", R},
                  {"mass_kg", r.mass_kg},
                  {"mass_per_length_kgpm", r.mass_per_length_kgpm},
-                 {"launch_x_m", r.launch_x_m}};
+                 {"launch_x_m", r.launch_x_m},
+                 {"launch_advance_s", r.launch_advance_s}};
   j["max_depth_m"] = r.max_depth_m;
   j["max_depth_over_radius"] = r.max_depth_m / R;
   j["final_depth_over_radius"] = r.final_depth_m / R;
@@ -100,6 +103,31 @@ nlohmann::json impact_result_json(const ImpactResult& r, std::size_t grains) {
                 {"wall_seconds", r.wall_seconds},
                 {"particle_steps_per_s", r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0}};
   return j;
+}
+
+ScaledPath read_scaled_path(const std::string& file) {
+  ScaledPath p;
+  std::ifstream in(file);
+  std::string line;
+  if (!std::getline(in, line)) return p;
+  std::vector<std::string> cols;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  const auto col = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  };
+  const std::size_t it = col("t_scaled"), ix = col("x_over_radius"), iz = col("z_over_radius");
+  if (it >= cols.size() || ix >= cols.size() || iz >= cols.size()) return p;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string f; std::getline(ls, f, ',');) v.push_back(std::strtod(f.c_str(), nullptr));
+    if (v.size() < cols.size()) continue;
+    p.t_scaled.push_back(v[it]);
+    p.x_over_radius.push_back(v[ix]);
+    p.z_over_radius.push_back(v[iz]);
+  }
+  return p;
 }
 
 void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m) {

@@ -27,8 +27,9 @@ double launch_speed_mps(const Bed& bed, const ImpactSpec& spec) {
 // The bed_edge margin: two of the largest grain diameters from a side wall.
 double edge_margin_m(const Bed& bed) { return 2.0 * 2.0 * bed.grains.max_radius(); }
 
-ProjectileState state_of(const Simulation& sim, const DiscBody& b) {
-  return {sim.time_s(), b.x_m, b.z_m, b.phi_rad, b.vx_mps, b.vz_mps, b.omega_radps, b.grain_contacts};
+// Times are reported from the nominal launch: the simulation starts `advance` earlier.
+ProjectileState state_of(const Simulation& sim, const DiscBody& b, double advance) {
+  return {sim.time_s() - advance, b.x_m, b.z_m, b.phi_rad, b.vx_mps, b.vz_mps, b.omega_radps, b.grain_contacts};
 }
 
 TrajectorySample sample(const ProjectileState& s) {
@@ -57,6 +58,35 @@ DiscBody make_projectile(const Bed& bed, const ImpactSpec& spec, double speed) {
   disc.vz_mps = speed * std::sin(l.angle_rad);
   disc.omega_radps = l.spin_radps;
   return disc;
+}
+
+bool overlaps_a_grain(const Bed& bed, const DiscBody& d) {
+  const Particles& p = bed.grains;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double reach = p.radius_m[i] + d.radius_m;
+    const double dx = p.x_m[i] - d.x_m, dz = p.z_m[i] - d.z_m;
+    if (std::fabs(dx) < reach && std::fabs(dz) < reach && dx * dx + dz * dz < reach * reach) return true;
+  }
+  return false;
+}
+
+// Grains stand above the bed's mean surface, so a disc whose lowest point is at the surface may
+// start inside one. The nominal launch state (lowest point h R above the surface at x, velocity v0)
+// is kept exactly: the disc starts earlier on the same free-flight parabola, by the shortest
+// advance (in steps of 1 % of R along the path) at which it touches no grain. Returns the advance [s].
+double clear_the_grains(const Bed& bed, DiscBody& d, double g) {
+  const double speed = std::max(std::hypot(d.vx_mps, d.vz_mps), 1e-9);
+  const double step = 0.01 * d.radius_m / speed;
+  const DiscBody nominal = d;
+  for (int k = 0; k <= 100000 && overlaps_a_grain(bed, d); ++k) {
+    const double tau = (k + 1) * step;  // back along the parabola: x - vx tau, z - vz tau + g tau^2 / 2
+    d.x_m = nominal.x_m - nominal.vx_mps * tau;
+    d.z_m = nominal.z_m - nominal.vz_mps * tau + 0.5 * g * tau * tau;
+    d.vz_mps = nominal.vz_mps - g * tau;
+    d.phi_rad = nominal.phi_rad - nominal.omega_radps * tau;
+    if (!overlaps_a_grain(bed, d)) return tau;
+  }
+  return 0.0;
 }
 
 void fill_result(const OutcomeVerdict& v, ImpactResult& r) {
@@ -103,10 +133,12 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   r.angle_rad = spec.launch.angle_rad;
   r.speed_mps = launch_speed_mps(bed, spec);
   r.froude = froude(r.speed_mps, g, R);
-  const DiscBody disc = make_projectile(bed, spec, r.speed_mps);
+  DiscBody disc = make_projectile(bed, spec, r.speed_mps);
+  r.launch_x_m = disc.x_m;
+  const double advance = clear_the_grains(bed, disc, g);
+  r.launch_advance_s = advance;
   r.mass_kg = disc.mass_kg;
   r.mass_per_length_kgpm = disc.mass_kg / per_metre_thickness(bed.mass_model, bed.thickness_m);
-  r.launch_x_m = disc.x_m;
 
   const TimeStepChoice ts = choose_time_step(law, bed.grains, largest_speed_mps(bed, spec, r.speed_mps), spec.dt_s,
                                              spec.steps_per_contact);
@@ -125,23 +157,23 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   const std::int64_t frame_every =
       cb.frame_every_s > 0.0 ? std::max<std::int64_t>(1, std::llround(cb.frame_every_s / ts.dt_s)) : 0;
   if (cb.frame && frame_every > 0) cb.frame(sim);
-  ProjectileState s = state_of(sim, sim.disc(k));
+  ProjectileState s = state_of(sim, sim.disc(k), advance);
   r.trajectory.push_back(sample(s));
   const int every = std::max(1, spec.sample_every_steps);
   bool done = false;
   while (!done) {
     const double t_before = sim.time_s();
     sim.step();
-    s = state_of(sim, sim.disc(k));
+    s = state_of(sim, sim.disc(k), advance);
     check_finite(s, sim.steps());
     if (sim.steps() % every == 0) r.trajectory.push_back(sample(s));
     if (cb.frame && frame_every > 0 && sim.steps() % frame_every == 0) cb.frame(sim);
-    if (cb.progress && sim.steps() % 1000 == 0) cb.progress(sim.time_s(), classifier.t_max_s());
+    if (cb.progress && sim.steps() % 1000 == 0) cb.progress(s.t_s, classifier.t_max_s());
     if (!(sim.time_s() > t_before)) {  // dt below the resolution of t: the run cannot advance
       fill_result(classifier.verdict(), r);
       r.outcome = Outcome::Unresolved;
       r.reason = "clock: the time step no longer advances the time";
-      r.end_time_s = sim.time_s();
+      r.end_time_s = s.t_s;
       break;
     }
     done = classifier.update(s);

@@ -4,10 +4,6 @@
 
 namespace drft {
 
-MapCsvWriter::MapCsvWriter(const std::string& path, double radius_m) : file_(path), radius_m_(radius_m) {
-  file_.stream() << map_csv_header() << ',' << map_csv_tail_header() << '\n';
-}
-
 namespace {
 
 nlohmann::json grid_json(const MapSpec& spec, const MapGrid& grid) {

@@ -14,6 +14,7 @@
 #include "drft/common/units.hpp"
 #include "drft/dem/bed.hpp"
 #include "drft/dem/bed_io.hpp"
+#include "drft/dem/bed_job.hpp"
 #include "drft/dem/dem_config.hpp"
 #include "drft/dem/dem_output.hpp"
 #include "drft/dem/time_step.hpp"
@@ -30,11 +31,13 @@ std::string config_dir(const JobOptions& o) { return std::filesystem::path(o.con
 
 // A ProgressFn drawing a Progress bar over a known bound. The DEM loops call it every
 // 1000 steps (or settle check), so it is also where SIGINT/SIGTERM stops them (interrupt.hpp).
+void progress_tick(Progress& bar, double done, double total) {
+  throw_if_interrupted("DEM run stopped; no summary written");
+  if (total > 0.0) bar.update(static_cast<std::size_t>(std::min(1.0, done / total) * kProgressTicks));
+}
+
 ProgressFn progress_fn(Progress& bar) {
-  return [&bar](double done, double total) {
-    throw_if_interrupted("DEM run stopped; no summary written");
-    if (total > 0.0) bar.update(static_cast<std::size_t>(std::min(1.0, done / total) * kProgressTicks));
-  };
+  return [&bar](double done, double total) { progress_tick(bar, done, total); };
 }
 
 FrameWriter frame_writer(const std::string& out, const OutputSpec& o) {
@@ -47,15 +50,6 @@ FrameWriter frame_writer(const std::string& out, const OutputSpec& o) {
 
 void warn(const JobOptions& o, const std::string& w) {
   if (!w.empty() && !o.quiet) std::fprintf(stderr, "warning: %s\n", w.c_str());
-}
-
-nlohmann::json settle_json(const SettleReport& r) {
-  return {{"time_s", r.time_s},
-          {"steps", r.steps},
-          {"dt_s", r.dt_s},
-          {"converged", r.converged},
-          {"ke_per_grain_over_mgd", r.ke_per_grain_over_mgd},
-          {"max_overlap_over_diameter", r.max_overlap_over_diameter}};
 }
 
 // Re-gravitate a loaded bed when the config asks for another g.
@@ -91,19 +85,14 @@ int run_bed(const JobOptions& opts) {
   const ContactLaw law = make_contact_law(job.contact);
   ensure_directory(opts.out_dir);
   nlohmann::json summary = {{"command", "dem bed"}};
-  Bed bed;
-  SettleReport rep;
-  Progress bar("settle", kProgressTicks, progress_enabled(opts));
-  if (job.import_path.empty()) {
-    bed = build_bed(job.deposit, law, &rep, progress_fn(bar));
-  } else {
-    bed = import_bed(job.import_path, job.import_options);
-    const TimeStepChoice ts = choose_time_step(law, bed.grains, 0.1, job.deposit.dt_s, job.deposit.steps_per_contact);
-    enforce_time_step(ts, job.deposit.allow_coarse_dt);
-    rep = settle_bed(bed, law, job.deposit.settle, ts.dt_s, progress_fn(bar));
-    normalise_surface(bed);
-  }
-  bar.finish();
+  std::unique_ptr<Progress> bar;
+  const BedJobResult made = run_bed_job(job, law, [&](const char* phase, double done, double total) {
+    if (!bar || bar->label() != phase) bar = std::make_unique<Progress>(phase, kProgressTicks, progress_enabled(opts));
+    progress_tick(*bar, done, total);
+  });
+  if (bar) bar->finish();
+  const Bed& bed = made.bed;
+  const SettleReport& rep = made.settle;
   warn(opts, rep.warning);
   if (!rep.converged) warn(opts, "settling did not reach the kinetic-energy threshold within settle.max_time_s");
   summary["settle"] = settle_json(rep);
@@ -115,14 +104,7 @@ int run_bed(const JobOptions& opts) {
                   100.0 * rep.max_overlap_over_diameter);
     warn(opts, buf);
   }
-  if (job.regravitate) {
-    Progress rbar("relax", kProgressTicks, progress_enabled(opts));
-    const SettleReport rr = regravitate_bed(bed, law, job.regravitate->gravity_mps2, job.regravitate->settle,
-                                            rep.dt_s, progress_fn(rbar));
-    rbar.finish();
-    summary["regravitate"] = settle_json(rr);
-  }
-  bed.info["contact"] = to_json(job.contact);
+  if (made.regravitate) summary["regravitate"] = settle_json(*made.regravitate);
   const std::string bed_path = opts.out_dir + "/" + job.bed_file;
   save_bed(bed, bed_path);
   const double d_mean = 2.0 * bed.grains.mean_radius();
@@ -255,6 +237,7 @@ void add_dem_command(CLI::App& app, int& exit_code) {
           "Example:\n  drft dem intrude data/configs/dem_intrude.json -o out/intrude\n"
           "Exit status: 0 success, 2 bad usage or config, 3 runtime failure.",
           &run_intrude, exit_code);
+  add_dem_map_command(*dem, exit_code);
 }
 
 }  // namespace drft::cli

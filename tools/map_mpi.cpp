@@ -24,15 +24,15 @@ bool launched_by_mpi() {
 #ifdef DRFT_WITH_MPI
 class MpiRunner : public CaseRunner {
  public:
-  MpiRunner(std::unique_ptr<CaseRunner> local, int rank, int size)
-      : local_(std::move(local)), rank_(rank), size_(size) {}
+  MpiRunner(std::unique_ptr<CaseRunner> local, int rank, int size, RowCallback local_finished)
+      : local_(std::move(local)), rank_(rank), size_(size), local_finished_(std::move(local_finished)) {}
 
   std::vector<MapRow> run(const std::vector<MapCase>& cases, const RowCallback& on_row) override {
     std::vector<MapCase> mine;
     for (std::size_t k = static_cast<std::size_t>(rank_); k < cases.size(); k += static_cast<std::size_t>(size_)) {
       mine.push_back(cases[k]);
     }
-    const std::vector<MapRow> local_rows = local_->run(mine, nullptr);
+    const std::vector<MapRow> local_rows = local_->run(mine, local_finished_);
     std::string text;
     for (std::size_t k = 0; k < mine.size(); ++k) text += checkpoint_line(mine[k].cell, local_rows[k]);
     const std::string all = all_gather(text);
@@ -76,6 +76,7 @@ class MpiRunner : public CaseRunner {
 
   std::unique_ptr<CaseRunner> local_;
   int rank_, size_;
+  RowCallback local_finished_;
 };
 #endif
 
@@ -111,11 +112,21 @@ void MpiSession::abort(int code) const {
   std::exit(code);
 }
 
-std::unique_ptr<CaseRunner> make_distributed_runner(std::unique_ptr<CaseRunner> local, const MpiSession& session) {
+void MpiSession::barrier() const {
 #ifdef DRFT_WITH_MPI
-  if (session.active()) return std::make_unique<MpiRunner>(std::move(local), session.rank(), session.size());
+  if (active()) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+std::unique_ptr<CaseRunner> make_distributed_runner(std::unique_ptr<CaseRunner> local, const MpiSession& session,
+                                                    RowCallback local_finished) {
+#ifdef DRFT_WITH_MPI
+  if (session.active()) {
+    return std::make_unique<MpiRunner>(std::move(local), session.rank(), session.size(), std::move(local_finished));
+  }
 #else
   (void)session;
+  (void)local_finished;
 #endif
   return local;
 }

@@ -25,6 +25,8 @@ class MpiSession {
   int size() const { return size_; }
   // Stop every rank after an error on this one (no-op when inactive).
   [[noreturn]] void abort(int code) const;
+  // Wait until every rank has arrived (no-op when inactive).
+  void barrier() const;
 
  private:
   int rank_ = 0;
@@ -33,7 +35,10 @@ class MpiSession {
 };
 
 // A runner that splits each batch over the session's ranks, each rank running `local`.
-// Returns `local` itself when the session is inactive.
-std::unique_ptr<CaseRunner> make_distributed_runner(std::unique_ptr<CaseRunner> local, const MpiSession& session);
+// Returns `local` itself when the session is inactive. `local_finished` (optional) sees each of
+// this rank's cases as it finishes, before the batch's rows are exchanged (a per-rank checkpoint
+// for batches of long cases).
+std::unique_ptr<CaseRunner> make_distributed_runner(std::unique_ptr<CaseRunner> local, const MpiSession& session,
+                                                    RowCallback local_finished = {});
 
 }  // namespace drft::cli

@@ -15,12 +15,16 @@ std::vector<double> axis_values(const AxisSpec& axis) {
   return v;
 }
 
-MapGrid::MapGrid(std::vector<double> gravities, std::vector<double> froude, std::vector<double> angle_deg)
-    : gravities_(std::move(gravities)), froude_(std::move(froude)), angle_(std::move(angle_deg)) {}
+MapGrid::MapGrid(std::vector<double> gravities, std::vector<double> froude, std::vector<double> angle_deg,
+                 std::size_t repeats)
+    : gravities_(std::move(gravities)), froude_(std::move(froude)), angle_(std::move(angle_deg)),
+      repeats_(repeats == 0 ? 1 : repeats) {}
 
-MapCase MapGrid::at(CellIndex cell) const {
+MapCase MapGrid::at(CellIndex index) const {
   MapCase c;
-  c.cell = cell;
+  c.cell = index;
+  c.repeat = static_cast<std::size_t>(index % repeats_);
+  const CellIndex cell = index / repeats_;
   const CellIndex per_g = cells_per_gravity();
   c.gravity_index = static_cast<std::size_t>(cell / per_g);
   const CellIndex rest = cell % per_g;

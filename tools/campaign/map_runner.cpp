@@ -36,6 +36,7 @@ std::vector<MapRow> ThreadRunner::run(const std::vector<MapCase>& cases, const R
     for (std::size_t k = next++; k < cases.size(); k = next++) {
       if (interrupted()) return;  // SIGINT/SIGTERM: take no new case; run() throws below (interrupt.hpp)
       rows[k] = evaluate_isolated(evaluator, cases[k]);
+      if (interrupted()) return;  // a case cut short by the interruption is not a result: not reported
       if (!on_row) continue;
       std::lock_guard<std::mutex> lock(report_mutex);
       if (report_error) return;

@@ -22,7 +22,7 @@ std::string clock_text(double seconds) {
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 Progress::Progress(std::string label, std::size_t total, bool enabled)
-    : label_(std::move(label)), total_(total), enabled_(enabled),
+    : label_(std::move(label)), total_(total), enabled_(enabled), terminal_(enabled && stderr_is_terminal()),
       start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
 
 Progress::~Progress() { finish(); }
@@ -32,7 +32,9 @@ void Progress::update(std::size_t done) {
   std::lock_guard<std::mutex> lock(mutex_);
   done_ = done;
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_draw_ < std::chrono::milliseconds(200) && done_ < total_) return;
+  // A terminal line is redrawn in place 5 times a second; to a file or pipe a plain line every 10 s.
+  const auto every = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);
+  if (now - last_draw_ < every && done_ < total_) return;
   last_draw_ = now;
   draw(false);
 }
@@ -60,12 +62,14 @@ void Progress::draw(bool final_line) {
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
   const double pct = total_ > 0 ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - std::min(done_, total_)) / rate : -1.0;
+  const char* start = terminal_ ? "\r" : "";
+  const char* end = terminal_ ? "\033[K" : "";
   if (final_line) {
-    std::fprintf(stderr, "\r%s  %zu/%zu (%.1f%%)  %.1f/s  elapsed %s\033[K\n", label_.c_str(), done_, total_,
-                 pct, rate, clock_text(elapsed).c_str());
+    std::fprintf(stderr, "%s%s  %zu/%zu (%.1f%%)  %.3g/s  elapsed %s%s\n", start, label_.c_str(), done_, total_, pct,
+                 rate, clock_text(elapsed).c_str(), end);
   } else {
-    std::fprintf(stderr, "\r%s  %zu/%zu (%.1f%%)  %.1f/s  ETA %s\033[K", label_.c_str(), done_, total_, pct,
-                 rate, clock_text(eta).c_str());
+    std::fprintf(stderr, "%s%s  %zu/%zu (%.1f%%)  %.3g/s  ETA %s%s%s", start, label_.c_str(), done_, total_, pct, rate,
+                 clock_text(eta).c_str(), end, terminal_ ? "" : "\n");
   }
   std::fflush(stderr);
 }

@@ -57,6 +57,13 @@ struct MapResult {
   std::uint64_t impacts() const { return solved_this_run + from_checkpoint; }
 };
 
+// How the job ran (for map.json timings).
+struct MapRunInfo {
+  std::size_t threads = 1;
+  std::size_t ranks = 1;
+  bool resumed = false;
+};
+
 MapResult build_map(const MapGrid& grid, const MapBuildOptions& options, CaseRunner& runner, const MapSinks& sinks);
 
 }  // namespace drft

@@ -1,6 +1,7 @@
-// The cells of a behaviour map and their order. Cell index =
-// (gravity * n_angle + angle) * n_froude + froude: gravity-major, then angle, then Fr,
-// which is the row order of map.csv.
+// The cells of a behaviour map and their order. Case index =
+// ((gravity * n_angle + angle) * n_froude + froude) * repeats + repeat: gravity-major, then
+// angle, then Fr, then the repeat (a DEM map's impactor positions; 1 repeat for the DRFT, where
+// the index is the cell's), which is the row order of map.csv.
 #pragma once
 
 #include <cstddef>
@@ -26,6 +27,7 @@ struct MapCase {
   std::size_t gravity_index = 0;
   std::size_t angle_index = 0;
   std::size_t froude_index = 0;
+  std::size_t repeat = 0;
   double gravity_mps2 = 0;
   double froude = 0;
   double angle_deg = 0;
@@ -33,16 +35,19 @@ struct MapCase {
 
 class MapGrid {
  public:
-  MapGrid(std::vector<double> gravities, std::vector<double> froude, std::vector<double> angle_deg);
+  MapGrid(std::vector<double> gravities, std::vector<double> froude, std::vector<double> angle_deg,
+          std::size_t repeats = 1);
 
   std::size_t n_gravity() const { return gravities_.size(); }
   std::size_t n_angle() const { return angle_.size(); }
   std::size_t n_froude() const { return froude_.size(); }
+  std::size_t repeats() const { return repeats_; }
   std::size_t cells_per_gravity() const { return n_angle() * n_froude(); }
-  CellIndex size() const { return static_cast<CellIndex>(n_gravity()) * cells_per_gravity(); }
+  // Cases (cells x repeats).
+  CellIndex size() const { return static_cast<CellIndex>(n_gravity()) * cells_per_gravity() * repeats_; }
 
-  CellIndex index(std::size_t g, std::size_t angle, std::size_t fr) const {
-    return (static_cast<CellIndex>(g) * n_angle() + angle) * n_froude() + fr;
+  CellIndex index(std::size_t g, std::size_t angle, std::size_t fr, std::size_t repeat = 0) const {
+    return ((static_cast<CellIndex>(g) * n_angle() + angle) * n_froude() + fr) * repeats_ + repeat;
   }
   MapCase at(CellIndex cell) const;
 
@@ -54,6 +59,7 @@ class MapGrid {
   std::vector<double> gravities_;
   std::vector<double> froude_;
   std::vector<double> angle_;
+  std::size_t repeats_ = 1;
 };
 
 }  // namespace drft

@@ -1,5 +1,6 @@
 // Progress line on stderr: "label  done/total (pct)  rate/s  ETA m:ss".
-// Thread-safe; redraws at most 5 times a second; silent when disabled.
+// Thread-safe; silent when disabled. On a terminal the line is redrawn in place at most 5 times a
+// second; otherwise (a file or a pipe, with --progress) a plain line is written every 10 s.
 #pragma once
 
 #include <chrono>
@@ -20,6 +21,7 @@ class Progress {
   void update(std::size_t done);
   // Add to the count of finished items.
   void advance(std::size_t n = 1);
+  const std::string& label() const { return label_; }
   // Final line with the elapsed time (only when enabled).
   void finish();
 
@@ -28,6 +30,7 @@ class Progress {
   std::string label_;
   std::size_t total_;
   bool enabled_;
+  bool terminal_;
   std::size_t done_ = 0;
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;

@@ -69,6 +69,9 @@ BedJob read_bed_job(const nlohmann::json& root, const std::string& config_dir);
 ImpactJob read_impact_job(const nlohmann::json& root, const std::string& config_dir);
 IntrudeJob read_intrude_job(const nlohmann::json& root, const std::string& config_dir);
 
+// The resolved form of a settle or relax spec.
+nlohmann::json to_json(const SettleSpec& settle);
+
 // The `outcome` object of an impact or DEM map config (impact_outcome.hpp), and its resolved form.
 ImpactOutcomeOptions read_impact_outcome(ConfigReader& outcome);
 nlohmann::json to_json(const ImpactOutcomeOptions& options);

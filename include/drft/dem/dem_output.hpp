@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,13 @@ void write_trajectory_csv(const std::string& path, const ImpactResult& r);
 // The results of an impact as summary.json keys (outcome, reason, inputs, depths, times, exit
 // state for ricochets, time step, stats); callers add the config, metadata and their own keys.
 nlohmann::json impact_result_json(const ImpactResult& r, std::size_t grains);
+
+// The Froude-scaled path of a trajectory.csv (this format or `drft run`'s): t_scaled,
+// x_over_radius, z_over_radius. Empty when the file is missing or lacks those columns.
+struct ScaledPath {
+  std::vector<double> t_scaled, x_over_radius, z_over_radius;
+};
+ScaledPath read_scaled_path(const std::string& trajectory_csv);
 
 // t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm,fx_per_length_npm,fz_per_length_npm,contacts
 void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m);

@@ -2,6 +2,10 @@
 // grains (impact_outcome.hpp: docs/physics.md D11, D17), depth measured from the bed's initial
 // surface z = 0 (z is depth, positive down).
 //
+// Launch: the nominal state (lowest point h R above the bed's mean surface at launch x, velocity v0
+// at the launch angle) is the state at t = 0; the run starts earlier on the same free-flight parabola
+// where the disc touches no grain (grains stand above the mean surface), and times count from t = 0.
+//
 // Preconditions (checked before the run, ConfigError naming the key): the launch point lies
 // inside the bed, its centre more than R + 2 grain diameters from each side wall (the bed_edge
 // margin), above the surface; a given time step is at most t_c / 5 unless allow_coarse_dt.
@@ -66,7 +70,9 @@ struct ImpactResult {
   double x_at_max_depth_m = 0.0;
   double final_depth_m = 0.0;          // at the end time (rest: the rest window's start)
   double final_x_m = 0.0;
-  double launch_x_m = 0.0;             // centre at t = 0
+  double launch_x_m = 0.0;             // centre at t = 0 (the nominal launch: lowest point h R above the surface)
+  double launch_advance_s = 0.0;       // the disc started this much earlier on the same parabola, clear of the
+                                       // grains standing above the mean surface (times count from the launch)
   double exit_speed_mps = 0.0;         // ricochet: speed and angle above the horizontal at the exit
   double exit_angle_deg = 0.0;
   std::int64_t steps = 0;
