@@ -52,8 +52,10 @@ Bed deposit_grains(const DepositSpec& spec) {
   return bed;
 }
 
-Simulation make_simulation(const Bed& bed, const ContactLaw& law, double dt_s, double skin_m) {
+Simulation make_simulation(const Bed& bed, const ContactLaw& law, double dt_s, double skin_m,
+                           const FreezeOptions& freeze) {
   SimulationOptions o;
+  o.freeze = freeze;
   o.gravity_mps2 = bed.gravity_mps2;
   o.dt_s = dt_s;
   o.skin_m = skin_m;

@@ -187,6 +187,27 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
 
 namespace {
 
+// `freeze`: frozen grains (simulation.hpp FreezeOptions); absent: off.
+FreezeOptions read_freeze(ConfigReader& root, nlohmann::json& res) {
+  FreezeOptions f;
+  if (auto r = root.optional_object("freeze")) {
+    f.enabled = r->boolean("enabled", true);
+    f.speed_scaled = r->number("speed_scaled", f.speed_scaled, Range::open_closed(0.0, 10.0));
+    f.accel_over_g = r->number("accel_over_g", f.accel_over_g, Range::open_closed(0.0, 10.0));
+    f.force_change_over_weight = r->number("force_change_over_weight", f.force_change_over_weight, Range::open_closed(0.0, 100.0));
+    f.check_every_steps = static_cast<int>(r->integer("check_every_steps", f.check_every_steps, 1, 100000));
+    f.quiet_checks = static_cast<int>(r->integer("quiet_checks", f.quiet_checks, 1, 255));
+    r->finish();
+  }
+  res["freeze"] = {{"enabled", f.enabled},
+                   {"speed_scaled", f.speed_scaled},
+                   {"accel_over_g", f.accel_over_g},
+                   {"force_change_over_weight", f.force_change_over_weight},
+                   {"check_every_steps", f.check_every_steps},
+                   {"quiet_checks", f.quiet_checks}};
+  return f;
+}
+
 void read_projectile(ConfigReader& root, ProjectileSpec& p, nlohmann::json& res) {
   if (auto r = root.optional_object("projectile")) {
     p.radius_m = r->number("radius_m", p.radius_m, Range::open(0.0, 100.0, "m"));
@@ -237,6 +258,7 @@ ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& di
   if (auto r = root.optional_object("outcome")) s.outcome = read_impact_outcome(*r);
   res["outcome"] = to_json(s.outcome);
   read_time(root, s.dt_s, s.steps_per_contact, s.allow_coarse_dt, res);
+  s.freeze = read_freeze(root, res);
   job.output = read_output(root, res, 10);
   s.sample_every_steps = job.output.sample_every_steps;
   root.finish();
@@ -393,6 +415,7 @@ DemMapSpec read_dem_map_config(const nlohmann::json& root_json, const std::strin
   if (auto r = root.optional_object("outcome")) spec.impact.outcome = read_impact_outcome(*r);
   res["outcome"] = to_json(spec.impact.outcome);
   read_time(root, spec.impact.dt_s, spec.impact.steps_per_contact, spec.impact.allow_coarse_dt, res);
+  spec.impact.freeze = read_freeze(root, res);
   read_map_output(root, spec);
   root.finish();
   check_cell_limit(spec, force);

@@ -146,7 +146,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   r.collision_duration_s = ts.contact_time_s;
   r.dt_warning = ts.warning;
 
-  Simulation sim = make_simulation(bed, law, ts.dt_s);
+  Simulation sim = make_simulation(bed, law, ts.dt_s, 0.0, spec.freeze);
   const int k = sim.add_disc(disc);
   ClassifierGeometry geo{g, R, bed.surface_z_m, std::nullopt, std::nullopt};
   if (bed.walls.has_sides) {
@@ -182,6 +182,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   if (r.trajectory.back().t_s != s.t_s) r.trajectory.push_back(sample(s));
   if (cb.frame && frame_every > 0 && sim.steps() % frame_every != 0) cb.frame(sim);
   r.steps = sim.steps();
+  r.integrated_grain_steps = sim.integrated_grain_steps();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;
 }

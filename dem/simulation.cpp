@@ -25,6 +25,11 @@ void Simulation::refresh() {
   rmax_ = grains_.max_radius();
   rmin_ = grains_.min_radius();
   nlist_.build(grains_);
+  if (freezing()) {
+    frozen_.resize(grains_.size(), 0);
+    quiet_checks_.resize(grains_.size(), 0);
+    build_reverse_pairs();
+  }
   wall_contacts_.select(nlist_, grains_, walls_);
   for (auto& d : discs_) rebuild_disc(d);
   for (auto& p : plates_) rebuild_plate(p);
@@ -112,7 +117,9 @@ void Simulation::kick_drift() {
   const double dt = options_.dt_s, h = 0.5 * dt, g = options_.gravity_mps2;
   Particles& p = grains_;
   const std::size_t n = p.size();
+  const unsigned char* frozen = frozen_.empty() ? nullptr : frozen_.data();
   for (std::size_t i = 0; i < n; ++i) {
+    if (frozen != nullptr && frozen[i] != 0) continue;  // at rest, not integrated
     p.vx_mps[i] += h * p.fx_n[i] * p.inv_mass[i];
     p.vz_mps[i] += h * (p.fz_n[i] * p.inv_mass[i] + g);
     p.omega_radps[i] += h * p.torque_nm[i] * p.inv_inertia[i];
@@ -120,6 +127,7 @@ void Simulation::kick_drift() {
     p.z_m[i] += dt * p.vz_mps[i];
     p.phi_rad[i] += dt * p.omega_radps[i];
   }
+  integrated_grain_steps_ += static_cast<double>(n - frozen_count_);
   for (auto& d : discs_) {
     DiscBody& b = d.body;
     if (b.motion == BodyMotion::Free) {
@@ -141,7 +149,9 @@ void Simulation::kick() {
   const double h = 0.5 * options_.dt_s, g = options_.gravity_mps2;
   Particles& p = grains_;
   const std::size_t n = p.size();
+  const unsigned char* frozen = frozen_.empty() ? nullptr : frozen_.data();
   for (std::size_t i = 0; i < n; ++i) {
+    if (frozen != nullptr && frozen[i] != 0) continue;
     p.vx_mps[i] += h * p.fx_n[i] * p.inv_mass[i];
     p.vz_mps[i] += h * (p.fz_n[i] * p.inv_mass[i] + g);
     p.omega_radps[i] += h * p.torque_nm[i] * p.inv_inertia[i];
@@ -160,6 +170,7 @@ void Simulation::update_lists() {
     check_state();
     nlist_.build(grains_);
     wall_contacts_.select(nlist_, grains_, walls_);
+    if (freezing()) build_reverse_pairs();
   }
   auto stale = [&](const BodyNeighbors& nb, double x, double z) {
     const double dx = x - nb.x_ref, dz = z - nb.z_ref;
@@ -251,14 +262,125 @@ void Simulation::compute_forces(bool update_history) {
   std::fill(grains_.torque_nm.begin(), grains_.torque_nm.end(), 0.0);
   contact_count_ = 0;
   max_overlap_m_ = 0.0;
+  if (freezing()) full_step_ = full_step_ || steps_ >= next_full_step_;
   pair_forces();
   wall_forces();
   for (auto& d : discs_) disc_forces(d);
   for (auto& p : plates_) plate_forces(p);
+  if (!freezing()) return;
+  if (full_step_) {
+    update_frozen_set();
+    next_full_step_ = steps_ + std::max(1, options_.freeze.check_every_steps);
+  }
+  wake_grains();
+  full_step_ = false;
+}
+
+// For grain j, the list slots where it is the partner (rows of lower ids): a woken grain needs
+// the pairs it has with frozen grains, which are in its own row and in those slots.
+void Simulation::build_reverse_pairs() {
+  const auto& nb = nlist_.neighbors();
+  const std::size_t n = grains_.size();
+  rev_start_.assign(n + 1, 0);
+  for (const int j : nb) ++rev_start_[static_cast<std::size_t>(j) + 1];
+  for (std::size_t i = 0; i < n; ++i) rev_start_[i + 1] += rev_start_[i];
+  rev_slot_.assign(nb.size(), 0);
+  std::vector<int> fill(rev_start_.begin(), rev_start_.end() - 1);
+  for (std::size_t k = 0; k < nb.size(); ++k) rev_slot_[static_cast<std::size_t>(fill[static_cast<std::size_t>(nb[k])]++)] = static_cast<int>(k);
+  fref_x_.assign(nb.size(), 0.0);
+  fref_z_.assign(nb.size(), 0.0);
+  full_step_ = true;  // references are per slot: refresh them all
+}
+
+// At a full step every force is complete: freeze the grains that stayed quiet for enough checks,
+// wake the frozen ones whose net force left the balance.
+void Simulation::update_frozen_set() {
+  const FreezeOptions& f = options_.freeze;
+  Particles& p = grains_;
+  const double g = options_.gravity_mps2;
+  const double v_quiet = f.speed_scaled * std::sqrt(std::max(g, 0.0) * 2.0 * p.mean_radius());
+  const double a_quiet = f.accel_over_g * g;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double ax = p.fx_n[i] * p.inv_mass[i], az = p.fz_n[i] * p.inv_mass[i] + g;
+    const bool balanced = ax * ax + az * az < a_quiet * a_quiet;
+    if (frozen_[i] != 0) {
+      if (!balanced) wake_.push_back(static_cast<int>(i));
+      continue;
+    }
+    const double v2 = p.vx_mps[i] * p.vx_mps[i] + p.vz_mps[i] * p.vz_mps[i];
+    const double spin = p.omega_radps[i] * p.radius_m[i];
+    const bool quiet = balanced && v2 < v_quiet * v_quiet && spin * spin < v_quiet * v_quiet;
+    quiet_checks_[i] = quiet ? static_cast<unsigned char>(std::min(255, quiet_checks_[i] + 1)) : 0;
+    if (quiet_checks_[i] >= f.quiet_checks) {
+      frozen_[i] = 1;
+      ++frozen_count_;
+      p.vx_mps[i] = p.vz_mps[i] = p.omega_radps[i] = 0.0;
+    }
+  }
+}
+
+// Wake the listed grains. Outside a full step a frozen grain's pairs with other frozen grains were
+// skipped: evaluate them now (both ends at rest, so no spring moves), so that the woken grain is
+// integrated with its complete force. A pair of two woken grains is evaluated once: the second
+// grain finds the first already awake.
+void Simulation::wake_grains() {
+  if (wake_.empty()) return;
+  std::sort(wake_.begin(), wake_.end());
+  wake_.erase(std::unique(wake_.begin(), wake_.end()), wake_.end());
+  Particles& p = grains_;
+  const auto& rows = nlist_.row_start();
+  const auto& nb = nlist_.neighbors();
+  auto add_pair = [&](std::size_t i, std::size_t j, std::size_t k) {  // i < j, slot k
+    const double dx = p.x_m[i] - p.x_m[j], dz = p.z_m[i] - p.z_m[j];
+    const double rsum = p.radius_m[i] + p.radius_m[j];
+    const double r2 = dx * dx + dz * dz;
+    if (r2 >= rsum * rsum) return;
+    const double r = std::sqrt(r2), nx = dx / r, nz = dz / r, delta = rsum - r;
+    const double r_eff = nlist_.r_eff()[k];
+    const PairResult c = contact(law_, nx, nz, delta, r_eff, nlist_.m_eff()[k], p.vx_mps[i] - p.vx_mps[j],
+                                 p.vz_mps[i] - p.vz_mps[j], p.radius_m[i] * p.omega_radps[i] + p.radius_m[j] * p.omega_radps[j],
+                                 p.omega_radps[i] - p.omega_radps[j], hist_dt_, nlist_.xi_t()[k], nlist_.xi_roll()[k]);
+    p.fx_n[i] += c.fx;
+    p.fz_n[i] += c.fz;
+    p.fx_n[j] -= c.fx;
+    p.fz_n[j] -= c.fz;
+    p.torque_nm[i] += -(p.radius_m[i] - 0.5 * delta) * c.ft + r_eff * c.froll;
+    p.torque_nm[j] += -(p.radius_m[j] - 0.5 * delta) * c.ft - r_eff * c.froll;
+  };
+  for (const int id : wake_) {
+    const auto j = static_cast<std::size_t>(id);
+    if (frozen_[j] == 0) continue;
+    frozen_[j] = 0;
+    quiet_checks_[j] = 0;
+    --frozen_count_;
+    if (full_step_) continue;  // every pair was evaluated
+    for (int k = rows[j]; k < rows[j + 1]; ++k) {
+      const auto partner = static_cast<std::size_t>(nb[static_cast<std::size_t>(k)]);
+      if (frozen_[partner] != 0) add_pair(j, partner, static_cast<std::size_t>(k));
+    }
+    for (int r = rev_start_[j]; r < rev_start_[j + 1]; ++r) {
+      const auto k = static_cast<std::size_t>(rev_slot_[static_cast<std::size_t>(r)]);
+      const auto owner = static_cast<std::size_t>(std::upper_bound(rows.begin(), rows.end(), static_cast<int>(k)) - rows.begin() - 1);
+      if (frozen_[owner] != 0) add_pair(owner, j, k);
+    }
+  }
+  wake_.clear();
 }
 
 void Simulation::pair_forces() {
-  const PairForceStats st = add_pair_forces(law_, nlist_, hist_dt_, grains_);
+  PairForceStats st;
+  if (freezing()) {
+    FreezeView v;
+    v.frozen = frozen_.data();
+    v.fref_x = fref_x_.data();
+    v.fref_z = fref_z_.data();
+    v.full = full_step_;
+    v.tolerance_mps2 = options_.freeze.force_change_over_weight * options_.gravity_mps2;
+    v.wake = &wake_;
+    st = add_pair_forces(law_, nlist_, hist_dt_, grains_, v);
+  } else {
+    st = add_pair_forces(law_, nlist_, hist_dt_, grains_);
+  }
   contact_count_ += st.contacts;
   max_overlap_m_ = std::max(max_overlap_m_, st.max_overlap_m);
 }
@@ -297,6 +419,7 @@ void Simulation::disc_forces(DiscEntry& d) {
     p.fx_n[i] += c.fx;
     p.fz_n[i] += c.fz;
     p.torque_nm[i] += -(ri - 0.5 * delta) * c.ft + r_eff * c.froll;
+    if (!frozen_.empty() && frozen_[i] != 0) wake_.push_back(static_cast<int>(i));  // touched by the body
     fxb -= c.fx;
     fzb -= c.fz;
     tqb += -(b.radius_m - 0.5 * delta) * c.ft - r_eff * c.froll;
@@ -359,6 +482,7 @@ void Simulation::plate_forces(PlateEntry& e) {
     p.fx_n[i] += c.fx;
     p.fz_n[i] += c.fz;
     p.torque_nm[i] += -(ri - 0.5 * delta) * c.ft + ri * c.froll;
+    if (!frozen_.empty() && frozen_[i] != 0) wake_.push_back(static_cast<int>(i));  // touched by the body
     // Force on the plate acts at the contact point on its surface.
     const double cx = qx + nx * b.half_thickness_m, cz = qz + nz * b.half_thickness_m;
     fxb -= c.fx;

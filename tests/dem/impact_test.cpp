@@ -90,10 +90,42 @@ TEST(Impact, LaunchStateMatchesSpec) {
   const ImpactResult r = run_impact(small_bed(), law(), s);
   const double v0 = speed_from_froude(8, 9.81, 3 * kD);
   EXPECT_NEAR(r.speed_mps, v0, 1e-12);
-  EXPECT_NEAR(r.trajectory.front().vx_mps, v0 * std::cos(deg_to_rad(30)), 1e-12);
-  EXPECT_NEAR(r.trajectory.front().z_m, -3 * kD, 1e-15);  // lowest point on the surface
+  // The nominal state (lowest point on the surface at t = 0) lies on the parabola the disc starts on,
+  // tau = launch_advance_s earlier, where it touches no grain.
+  const double tau = r.launch_advance_s, vx = v0 * std::cos(deg_to_rad(30)), vz = v0 * std::sin(deg_to_rad(30));
+  const auto& first = r.trajectory.front();
+  EXPECT_NEAR(first.t_s, -tau, 1e-15);
+  EXPECT_NEAR(first.vx_mps, vx, 1e-12);
+  EXPECT_NEAR(first.vz_mps, vz - 9.81 * tau, 1e-12);
+  EXPECT_NEAR(first.x_m, r.launch_x_m - vx * tau, 1e-12);
+  EXPECT_NEAR(first.z_m, -3 * kD - vz * tau + 0.5 * 9.81 * tau * tau, 1e-12);
+  const Particles& g = small_bed().grains;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    ASSERT_GE(std::hypot(g.x_m[i] - first.x_m, g.z_m[i] - first.z_m), g.radius_m[i] + 3 * kD) << i;
+  }
   EXPECT_EQ(r.outcome, Outcome::Unresolved);
   EXPECT_EQ(r.reason, "t_max");
+}
+
+// A launch right above the grain standing highest above the mean surface would start inside it: the run
+// starts earlier on the parabola, clear of it.
+TEST(Impact, LaunchAboveAProtrudingGrainStartsEarlierOnItsParabola) {
+  const Particles& g = small_bed().grains;
+  const double lo = 0.3 * small_bed().walls.width_m(), hi = 0.7 * small_bed().walls.width_m();
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g.x_m[i] < lo || g.x_m[i] > hi) continue;  // away from the walls
+    if (g.x_m[top] < lo || g.x_m[top] > hi || g.z_m[i] - g.radius_m[i] < g.z_m[top] - g.radius_m[top]) top = i;
+  }
+  ASSERT_LT(g.z_m[top] - g.radius_m[top], 0.0);  // above the mean surface z = 0
+  ImpactSpec s = spec(6, 60);
+  s.launch.x_m = g.x_m[top];
+  s.outcome.t_max_scaled = 0.05;
+  const ImpactResult r = run_impact(small_bed(), law(), s);
+  EXPECT_GT(r.launch_advance_s, 0.0);
+  const auto& first = r.trajectory.front();
+  EXPECT_GE(std::hypot(g.x_m[top] - first.x_m, g.z_m[top] - first.z_m), g.radius_m[top] + 3 * kD);
+  EXPECT_LT(r.launch_advance_s * r.speed_mps, 3 * kD);  // no more than a radius back along the path
 }
 
 TEST(Impact, SameInputsGiveBitIdenticalTrajectories) {

@@ -100,7 +100,8 @@ double packing_fraction(const Bed& bed, double margin_m);
 void sort_spatially(Bed& bed);
 
 // A simulation of the bed (grains, walls, contact history) at the bed's gravity.
-Simulation make_simulation(const Bed& bed, const ContactLaw& law, double dt_s, double skin_m = 0.0);
+Simulation make_simulation(const Bed& bed, const ContactLaw& law, double dt_s, double skin_m = 0.0,
+                           const FreezeOptions& freeze = {});
 // Copy grains and contact history back from a simulation.
 void store_state(Bed& bed, const Simulation& sim);
 

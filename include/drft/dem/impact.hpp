@@ -47,6 +47,7 @@ struct ImpactSpec {
   double dt_s = 0.0;                  // <= 0: t_c / steps_per_contact at the launch speed
   double steps_per_contact = 30.0;
   bool allow_coarse_dt = false;       // run even when dt > t_c / 5
+  FreezeOptions freeze;               // frozen grains (simulation.hpp); off by default
   int sample_every_steps = 10;        // trajectory sampling
 };
 
@@ -76,6 +77,7 @@ struct ImpactResult {
   double exit_speed_mps = 0.0;         // ricochet: speed and angle above the horizontal at the exit
   double exit_angle_deg = 0.0;
   std::int64_t steps = 0;
+  double integrated_grain_steps = 0.0; // grain-steps integrated (steps x grains without frozen grains)
   double wall_seconds = 0.0;
   std::vector<TrajectorySample> trajectory;
 };

@@ -29,6 +29,25 @@ class DemStateError : public SolverError {
   using SolverError::SolverError;
 };
 
+// Frozen grains (an exact shortcut for the quiet part of a bed): a grain that, at this many
+// consecutive full steps, moves slower than speed_scaled sqrt(g d) (d the mean grain diameter,
+// also for r |omega|) and whose net force is within accel_over_g m g of balancing its weight is
+// frozen: its velocity is set to zero and it is no longer integrated; pairs of two frozen grains
+// are not evaluated (their force is static). It is woken, with its complete force, as soon as a
+// pair force on it moves more than force_change_over_weight m g from its value at the last full
+// step (a new contact included), a body (projectile, plate) touches it, or, at a full step, its
+// net force leaves the balance. Every check_every_steps steps, and after every neighbour-list
+// rebuild, a full step evaluates every pair. Thresholds are scaled with g, so they are the same
+// at every gravity in Froude units.
+struct FreezeOptions {
+  bool enabled = false;
+  double speed_scaled = 0.01;
+  double accel_over_g = 0.05;
+  double force_change_over_weight = 0.05;
+  int check_every_steps = 20;
+  int quiet_checks = 3;
+};
+
 struct SimulationOptions {
   double gravity_mps2 = 9.81;  // along +z
   double dt_s = 1e-5;
@@ -36,6 +55,7 @@ struct SimulationOptions {
   // Horizon of the speed-adaptive allowances [steps] (NeighborList); 0 = every
   // grain may move skin/2 between rebuilds. Results do not depend on it.
   double skin_horizon_steps = 50.0;
+  FreezeOptions freeze;
 };
 
 // Everything a restart needs besides positions and velocities.
@@ -89,6 +109,11 @@ class Simulation {
   const NeighborList& neighbor_list() const { return nlist_; }
   std::size_t grain_contact_count() const { return contact_count_; }
   double max_overlap_m() const { return max_overlap_m_; }
+  // Frozen grains: how many now, and the grain-steps actually integrated so far (the effective
+  // count is steps() x grains).
+  std::size_t frozen_count() const { return frozen_count_; }
+  double integrated_grain_steps() const { return integrated_grain_steps_; }
+  bool frozen(std::size_t i) const { return !frozen_.empty() && frozen_[i] != 0; }
 
  private:
   struct BodyNeighbors {
@@ -109,6 +134,10 @@ class Simulation {
   };
 
   void check_state() const;
+  bool freezing() const { return options_.freeze.enabled; }
+  void build_reverse_pairs();
+  void wake_grains();
+  void update_frozen_set();
   void check_overlap() const;
   void kick_drift();
   void kick();
@@ -141,6 +170,15 @@ class Simulation {
   std::size_t contact_count_ = 0;
   double max_overlap_m_ = 0.0;
   double hist_dt_ = 0.0;  // spring increment time of the current force evaluation
+  // Frozen grains (FreezeOptions).
+  std::vector<unsigned char> frozen_, quiet_checks_;
+  std::vector<double> fref_x_, fref_z_;     // reference pair forces, parallel to the list
+  std::vector<int> rev_start_, rev_slot_;   // for grain j: list slots where j is the partner
+  std::vector<int> wake_;                   // grains to wake after this step's forces
+  bool full_step_ = true;
+  std::int64_t next_full_step_ = 0;
+  std::size_t frozen_count_ = 0;
+  double integrated_grain_steps_ = 0.0;
 };
 
 }  // namespace drft::dem
