@@ -116,6 +116,7 @@ nlohmann::json to_json(const ImpactOutcomeOptions& o) {
 
 BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
   ConfigReader root(root_json, "");
+  root.string("description", "");  // free text, for the reader of the file
   BedJob job;
   nlohmann::json& res = job.resolved;
   job.contact = read_contact(root, res);
@@ -232,6 +233,7 @@ void read_bed_ref(ConfigReader& root, const std::string& dir, std::string& bed_p
 
 ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& dir) {
   ConfigReader root(root_json, "");
+  root.string("description", "");  // free text, for the reader of the file
   ImpactJob job;
   nlohmann::json& res = job.resolved;
   job.contact = read_contact(root, res);
@@ -267,6 +269,7 @@ ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& di
 
 IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& dir) {
   ConfigReader root(root_json, "");
+  root.string("description", "");  // free text, for the reader of the file
   IntrudeJob job;
   nlohmann::json& res = job.resolved;
   job.contact = read_contact(root, res);
