@@ -195,17 +195,19 @@ FreezeOptions read_freeze(ConfigReader& root, nlohmann::json& res) {
     f.enabled = r->boolean("enabled", true);
     f.speed_scaled = r->number("speed_scaled", f.speed_scaled, Range::open_closed(0.0, 10.0));
     f.accel_over_g = r->number("accel_over_g", f.accel_over_g, Range::open_closed(0.0, 10.0));
-    f.force_change_over_weight = r->number("force_change_over_weight", f.force_change_over_weight, Range::open_closed(0.0, 100.0));
+    f.force_change = r->number("force_change", f.force_change, Range::open_closed(0.0, 100.0));
     f.check_every_steps = static_cast<int>(r->integer("check_every_steps", f.check_every_steps, 1, 100000));
     f.quiet_checks = static_cast<int>(r->integer("quiet_checks", f.quiet_checks, 1, 255));
+    f.at_start = r->boolean("at_start", f.at_start);
     r->finish();
   }
   res["freeze"] = {{"enabled", f.enabled},
                    {"speed_scaled", f.speed_scaled},
                    {"accel_over_g", f.accel_over_g},
-                   {"force_change_over_weight", f.force_change_over_weight},
+                   {"force_change", f.force_change},
                    {"check_every_steps", f.check_every_steps},
-                   {"quiet_checks", f.quiet_checks}};
+                   {"quiet_checks", f.quiet_checks},
+                   {"at_start", f.at_start}};
   return f;
 }
 

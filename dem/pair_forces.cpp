@@ -70,9 +70,11 @@ PairForceStats pair_loop(const ContactLaw& law, NeighborList& list, double dt, P
           fv->fref_x[kk] = c.fx;
           fv->fref_z[kk] = c.fz;
         } else if (frozen_i || frozen_j) {
+          // Wake on a change larger than the tolerance times the grain's weight or the reference force.
           const double change = std::hypot(c.fx - fv->fref_x[kk], c.fz - fv->fref_z[kk]);
           const std::size_t f = frozen_i ? i : j;
-          if (change > fv->tolerance_mps2 * mass[f]) fv->wake->push_back(static_cast<int>(f));
+          const double scale = std::max(fv->weight_mps2 * mass[f], std::hypot(fv->fref_x[kk], fv->fref_z[kk]));
+          if (change > fv->tolerance * scale) fv->wake->push_back(static_cast<int>(f));
         }
       }
       fxi += c.fx;

@@ -54,7 +54,6 @@ void Simulation::step() {
   ++steps_;
   update_lists();
   compute_forces(true);
-  if (max_overlap_m_ > rmin_) check_overlap();
   kick();
 }
 
@@ -265,6 +264,7 @@ void Simulation::compute_forces(bool update_history) {
   if (freezing()) full_step_ = full_step_ || steps_ >= next_full_step_;
   pair_forces();
   wall_forces();
+  if (max_overlap_m_ > rmin_) check_overlap();  // before anything moves with such forces
   for (auto& d : discs_) disc_forces(d);
   for (auto& p : plates_) plate_forces(p);
   if (!freezing()) return;
@@ -311,7 +311,7 @@ void Simulation::update_frozen_set() {
     const double spin = p.omega_radps[i] * p.radius_m[i];
     const bool quiet = balanced && v2 < v_quiet * v_quiet && spin * spin < v_quiet * v_quiet;
     quiet_checks_[i] = quiet ? static_cast<unsigned char>(std::min(255, quiet_checks_[i] + 1)) : 0;
-    if (quiet_checks_[i] >= f.quiet_checks) {
+    if (quiet_checks_[i] >= f.quiet_checks || (quiet && f.at_start && steps_ == 0)) {
       frozen_[i] = 1;
       ++frozen_count_;
       p.vx_mps[i] = p.vz_mps[i] = p.omega_radps[i] = 0.0;
@@ -375,7 +375,8 @@ void Simulation::pair_forces() {
     v.fref_x = fref_x_.data();
     v.fref_z = fref_z_.data();
     v.full = full_step_;
-    v.tolerance_mps2 = options_.freeze.force_change_over_weight * options_.gravity_mps2;
+    v.tolerance = options_.freeze.force_change;
+    v.weight_mps2 = options_.gravity_mps2;
     v.wake = &wake_;
     st = add_pair_forces(law_, nlist_, hist_dt_, grains_, v);
   } else {
@@ -507,6 +508,7 @@ void Simulation::import_contacts(const ContactState& s) {
   nlist_.import_history(s.pairs);
   wall_contacts_.import_history(s.walls);
   wall_contacts_.select(nlist_, grains_, walls_);  // zero grains that cannot touch a wall
+  full_step_ = true;  // the springs changed every force: a full evaluation, and (at_start) the freeze
   compute_forces(false);
 }
 

@@ -23,20 +23,22 @@ struct PairForceStats {
 PairForceStats add_pair_forces(const ContactLaw& law, NeighborList& list, double dt, Particles& p);
 
 // Frozen grains (simulation.hpp, FreezeOptions): which are frozen, the reference force of every
-// listed pair (slots parallel to the list), whether this is a full step, the wake tolerance on a
-// pair force [per kg of the frozen grain, m/s^2] and where woken grains are reported.
+// listed pair (slots parallel to the list), whether this is a full step, the wake tolerance (a
+// fraction of the larger of the frozen grain's weight and the pair's reference force), gravity
+// [m/s^2] for the weight, and where woken grains are reported.
 struct FreezeView {
   const unsigned char* frozen = nullptr;
   double* fref_x = nullptr;
   double* fref_z = nullptr;
   bool full = false;
-  double tolerance_mps2 = 0.0;
+  double tolerance = 0.0;
+  double weight_mps2 = 0.0;
   std::vector<int>* wake = nullptr;
 };
 
 // The same with frozen grains: pairs of two frozen grains are skipped except at full steps, which
-// record every pair's force as its reference; a frozen grain whose pair force moved by more than
-// the tolerance from its reference is listed in view.wake (possibly more than once).
+// record every pair's force as its reference; a frozen grain whose pair force moved from its
+// reference by more than the tolerance is listed in view.wake (possibly more than once).
 PairForceStats add_pair_forces(const ContactLaw& law, NeighborList& list, double dt, Particles& p, const FreezeView& view);
 
 }  // namespace drft::dem

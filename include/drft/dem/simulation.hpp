@@ -34,18 +34,21 @@ class DemStateError : public SolverError {
 // also for r |omega|) and whose net force is within accel_over_g m g of balancing its weight is
 // frozen: its velocity is set to zero and it is no longer integrated; pairs of two frozen grains
 // are not evaluated (their force is static). It is woken, with its complete force, as soon as a
-// pair force on it moves more than force_change_over_weight m g from its value at the last full
-// step (a new contact included), a body (projectile, plate) touches it, or, at a full step, its
-// net force leaves the balance. Every check_every_steps steps, and after every neighbour-list
+// pair force on it moves from its value at the last full step by more than force_change times the
+// larger of the grain's weight m g and that force (a new contact included), a body (projectile,
+// plate) touches it, or, at a full step, its net force leaves the balance. Every check_every_steps steps, and after every neighbour-list
 // rebuild, a full step evaluates every pair. Thresholds are scaled with g, so they are the same
 // at every gravity in Froude units.
 struct FreezeOptions {
   bool enabled = false;
-  double speed_scaled = 0.01;
-  double accel_over_g = 0.05;
-  double force_change_over_weight = 0.05;
+  double speed_scaled = 0.05;
+  double accel_over_g = 0.1;
+  double force_change = 0.1;
   int check_every_steps = 20;
   int quiet_checks = 3;
+  // The bed is at rest when the run starts: at step 0 every quiet grain freezes at once (its
+  // residual settling motion is dropped) instead of after quiet_checks checks.
+  bool at_start = true;
 };
 
 struct SimulationOptions {
