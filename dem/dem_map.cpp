@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/interrupt.hpp"
@@ -232,26 +233,51 @@ nlohmann::json decided_agreement_json(const MapGrid& cells, const std::vector<Ce
   return out;
 }
 
-nlohmann::json cost_json(const MapGrid& cases, const std::vector<MapRow>& rows, const GravityBeds& beds) {
+// CPU time and integrated grain-steps of a case, from its summary.json (zeros when absent).
+std::array<double, 2> case_cpu_and_integrated(const std::string& summary_path) {
+  try {
+    std::ifstream in(summary_path);
+    const nlohmann::json s = nlohmann::json::parse(in);
+    const nlohmann::json& st = s.at("stats");
+    return {st.value("cpu_seconds", 0.0), st.value("integrated_particle_steps", 0.0)};
+  } catch (const std::exception&) {
+    return {0.0, 0.0};
+  }
+}
+
+nlohmann::json cost_json(const DemMapSpec& spec, const MapGrid& cases, const std::vector<MapRow>& rows,
+                         const GravityBeds& beds, const std::string& cases_dir) {
   nlohmann::json out = nlohmann::json::array();
   const std::size_t per_g = cases.cells_per_gravity() * cases.repeats();
   for (std::size_t g = 0; g < cases.n_gravity(); ++g) {
     std::vector<double> wall;
-    double steps = 0.0;
+    double steps = 0.0, cpu = 0.0, integrated = 0.0, cpu_steps = 0.0;
     for (std::size_t k = g * per_g; k < (g + 1) * per_g && k < rows.size(); ++k) {
       if (rows[k].steps < 0) continue;
       wall.push_back(rows[k].wall_seconds);
       steps += static_cast<double>(rows[k].steps);
+      const auto ci = case_cpu_and_integrated(cases_dir + "/" + case_directory_name(spec, cases.at(k)) + "/summary.json");
+      if (ci[0] <= 0.0) continue;
+      cpu += ci[0];
+      integrated += ci[1];
+      cpu_steps += static_cast<double>(rows[k].steps);
     }
     const double total = std::accumulate(wall.begin(), wall.end(), 0.0);
     const double grains = static_cast<double>(beds.beds[g]->grains.size());
     out.push_back({{"gravity_mps2", cases.gravities()[g]},
                    {"cases", wall.size()},
-                   {"cpu_seconds", total},
+                   {"wall_seconds", total},
+                   {"cpu_seconds", cpu},
                    {"median_case_seconds", median(wall)},
                    {"max_case_seconds", wall.empty() ? 0.0 : *std::max_element(wall.begin(), wall.end())},
                    {"mean_steps", wall.empty() ? 0.0 : steps / static_cast<double>(wall.size())},
-                   {"particle_steps_per_second", total > 0 ? steps * grains / total : 0.0}});
+                   {"particle_steps_per_second", total > 0 ? steps * grains / total : 0.0},
+                   {"effective_particle_steps_per_cpu_second", cpu > 0 ? cpu_steps * grains / cpu : 0.0},
+                   {"integrated_particle_steps_per_cpu_second", cpu > 0 ? integrated / cpu : 0.0},
+                   {"integrated_fraction", cpu_steps > 0 ? integrated / (cpu_steps * grains) : 0.0},
+                   {"definition", "wall_seconds: sum of the cases' wall times (threads share the cores); cpu_seconds: "
+                                  "sum of the cases' thread CPU times; effective particle-steps: steps x grains; "
+                                  "integrated: grain-steps actually integrated (frozen grains skipped)"}});
   }
   return out;
 }
@@ -260,7 +286,7 @@ nlohmann::json cost_json(const MapGrid& cases, const std::vector<MapRow>& rows, 
 
 nlohmann::json dem_map_json(const DemMapSpec& spec, const MapGrid& case_grid, const std::vector<MapRow>& rows,
                             const MapResult& result, const GravityBeds& beds, const nlohmann::json& collapse,
-                            const MapRunInfo& info) {
+                            const MapRunInfo& info, const std::string& cases_dir) {
   const MapGrid cells = dem_cell_grid(spec);
   std::vector<CellCode> case_codes(rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) case_codes[k] = cell_code(rows[k]);
@@ -279,7 +305,7 @@ nlohmann::json dem_map_json(const DemMapSpec& spec, const MapGrid& case_grid, co
                  {"failed", result.failed},
                  {"unresolved", result.unresolved}};
   j["trajectory_collapse"] = collapse;
-  j["cost"] = cost_json(case_grid, rows, beds);
+  j["cost"] = cost_json(spec, case_grid, rows, beds, cases_dir);
   j["timings"] = {{"wall_seconds", result.wall_seconds},
                   {"threads_per_rank", info.threads},
                   {"ranks", info.ranks},

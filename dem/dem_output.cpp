@@ -101,9 +101,11 @@ nlohmann::json impact_result_json(const ImpactResult& r, std::size_t grains) {
   j["stats"] = {{"steps", r.steps},
                 {"grains", grains},
                 {"wall_seconds", r.wall_seconds},
+                {"cpu_seconds", r.cpu_seconds},
                 {"particle_steps_per_s", r.wall_seconds > 0 ? particle_steps / r.wall_seconds : 0.0},
                 {"integrated_particle_steps", r.integrated_grain_steps},
-                {"integrated_particle_steps_per_s", r.wall_seconds > 0 ? r.integrated_grain_steps / r.wall_seconds : 0.0}};
+                {"integrated_particle_steps_per_s", r.wall_seconds > 0 ? r.integrated_grain_steps / r.wall_seconds : 0.0},
+                {"particle_steps_per_cpu_s", r.cpu_seconds > 0 ? particle_steps / r.cpu_seconds : 0.0}};
   return j;
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 #include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
@@ -12,6 +13,12 @@
 namespace drft::dem {
 
 namespace {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // Speed the time step must resolve: the launch speed plus the fall from the launch height.
 double largest_speed_mps(const Bed& bed, const ImpactSpec& spec, double speed) {
@@ -126,6 +133,7 @@ void check_impact_preconditions(const Bed& bed, const ContactLaw& law, const Imp
 ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec, const ImpactCallbacks& cb) {
   check_impact_preconditions(bed, law, spec);
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
   ImpactResult r;
   const double g = bed.gravity_mps2, R = spec.projectile.radius_m;
   r.gravity_mps2 = g;
@@ -184,6 +192,7 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   r.steps = sim.steps();
   r.integrated_grain_steps = sim.integrated_grain_steps();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.cpu_seconds = thread_cpu_seconds() - cpu_start;
   return r;
 }
 

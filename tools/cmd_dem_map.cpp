@@ -249,11 +249,12 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
   out.csv->commit();
   const nlohmann::json collapse = trajectory_collapse_json(spec, cases, cases_dir);
   nlohmann::json summary = dem_map_json(spec, cases, out.rows, result, beds, collapse,
-                                        MapRunInfo{threads, static_cast<std::size_t>(mpi.size()), o.resume});
+                                        MapRunInfo{threads, static_cast<std::size_t>(mpi.size()), o.resume}, cases_dir);
   summary["warnings"] = warnings;
   write_file_atomic(out_path(o, "map.json"), summary.dump(2) + "\n");
   if (o.pictures) write_pictures(o, spec, cases, out.rows, summary);
-  out.checkpoint->remove();
+  // map.checkpoint stays: it is the record of every case, and `--resume` on a finished directory
+  // rebuilds all outputs from it without running a case (cases take minutes each).
   remove_rank_checkpoints(o);
   if (!o.job.quiet) print_summary(o, spec, result, summary);
   return kExitOk;

@@ -101,7 +101,13 @@ TEST(DemMap, KilledRunFinishesWithResumeAndMatchesACleanRun) {
   EXPECT_EQ(test::slurp(out + "/map.png"), test::slurp(dir + "/clean/map.png"));
   const auto j = nlohmann::json::parse(test::slurp(out + "/map.json"));
   EXPECT_GE(j["counts"]["from_checkpoint"].get<std::size_t>(), before);
-  EXPECT_FALSE(std::filesystem::exists(checkpoint));
+  // The finished map keeps its checkpoint: --resume again rebuilds every output without a new case.
+  ASSERT_EQ(test::checkpoint_rows(checkpoint), 16u);
+  std::filesystem::remove(out + "/map.csv");
+  const auto again = test::run_drft("dem map " + cfg + " -o " + out + " --threads 2 --resume -q", dir);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(test::slurp(out + "/map.csv"), test::slurp(dir + "/clean/map.csv"));
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(out + "/map.json"))["counts"]["solved_this_run"].get<std::size_t>(), 0u);
 }
 
 TEST(DemMap, ALaunchOutsideTheBedIsRefusedBeforeAnyCase) {

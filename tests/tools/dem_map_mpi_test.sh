@@ -23,5 +23,6 @@ j = json.load(open(sys.argv[1]))
 assert j["timings"]["ranks"] == int(sys.argv[2]), j["timings"]
 assert j["counts"]["cases"] == 16, j["counts"]
 PY
-ls "$dir/mpi" | grep -q checkpoint && { echo "dem_map_mpi_test: a checkpoint file was left behind"; exit 1; }
+ls "$dir/mpi" | grep -q 'checkpoint\.rank' && { echo "dem_map_mpi_test: a rank checkpoint was left behind"; exit 1; }
+[ -f "$dir/mpi/map.checkpoint" ] || { echo "dem_map_mpi_test: the finished map lost its checkpoint"; exit 1; }
 echo "dem_map_mpi_test: identical with $np ranks"

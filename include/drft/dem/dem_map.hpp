@@ -81,10 +81,11 @@ std::vector<CellCode> combine_case_codes(const MapGrid& case_grid, const std::ve
 // map.json of a DEM map from the rows of every case (grid order): the resolved config, the grid and
 // the speeds per gravity, the beds, counts, per-gravity area fractions of the cell outcomes (the
 // agreed outcome of the positions, or mixed), agreement of the positions, cross-gravity agreement
-// (all cells, and cells decided at both gravities), the trajectory collapse, the cost per case.
+// (all cells, and cells decided at both gravities), the trajectory collapse, the cost per case
+// (wall and CPU time, effective and integrated particle-steps, from cases_dir/<case>/summary.json).
 nlohmann::json dem_map_json(const DemMapSpec& spec, const MapGrid& case_grid, const std::vector<MapRow>& rows,
                             const MapResult& result, const GravityBeds& beds, const nlohmann::json& collapse,
-                            const MapRunInfo& info);
+                            const MapRunInfo& info, const std::string& cases_dir);
 
 // Earth-vs-other-gravity trajectory collapse: for every case present at gravity 0 and g, the
 // largest |dx| / D and |dz| / D between the two paths in scaled time over their common window

@@ -79,6 +79,7 @@ struct ImpactResult {
   std::int64_t steps = 0;
   double integrated_grain_steps = 0.0; // grain-steps integrated (steps x grains without frozen grains)
   double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;            // CPU time of the running thread (independent of other load)
   std::vector<TrajectorySample> trajectory;
 };
 
