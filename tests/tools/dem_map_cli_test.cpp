@@ -65,6 +65,17 @@ TEST(DemMap, TinyMapWritesEveryOutputWithTheContractColumns) {
   ASSERT_EQ(j["trajectory_collapse"].size(), 1u);  // Earth vs Moon
   EXPECT_EQ(j["trajectory_collapse"][0]["cases"], 8);
   EXPECT_EQ(j["position_agreement"].size(), 2u);
+  // Cost: every case has a thread CPU time; integrated grain-steps never exceed steps x grains.
+  for (const auto& c : j["cost"]) {
+    EXPECT_EQ(c["cases"], 8);
+    EXPECT_GT(c["cpu_seconds"].get<double>(), 0.0);
+    const double f = c["integrated_fraction"].get<double>();
+    EXPECT_GT(f, 0.0);
+    EXPECT_LE(f, 1.0 + 1e-12);
+    EXPECT_NEAR(c["integrated_particle_steps_per_cpu_second"].get<double>(),
+                f * c["effective_particle_steps_per_cpu_second"].get<double>(),
+                1e-9 * c["effective_particle_steps_per_cpu_second"].get<double>());
+  }
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/cases/moon/a60.00_fr12.000_p1/summary.json"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/cases/earth/a25.00_fr03.000_p0/trajectory.csv"));
 }
