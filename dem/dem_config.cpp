@@ -199,6 +199,7 @@ FreezeOptions read_freeze(ConfigReader& root, nlohmann::json& res) {
     f.check_every_steps = static_cast<int>(r->integer("check_every_steps", f.check_every_steps, 1, 100000));
     f.quiet_checks = static_cast<int>(r->integer("quiet_checks", f.quiet_checks, 1, 255));
     f.at_start = r->boolean("at_start", f.at_start);
+    f.body_margin_radii = r->number("body_margin_radii", f.body_margin_radii, Range::closed(0.0, 100.0));
     r->finish();
   }
   res["freeze"] = {{"enabled", f.enabled},
@@ -208,6 +209,7 @@ FreezeOptions read_freeze(ConfigReader& root, nlohmann::json& res) {
                    {"check_every_steps", f.check_every_steps},
                    {"quiet_checks", f.quiet_checks},
                    {"at_start", f.at_start}};
+  if (f.body_margin_radii > 0.0) res["freeze"]["body_margin_radii"] = f.body_margin_radii;  // (older maps' fingerprints)
   return f;
 }
 

@@ -302,7 +302,7 @@ void Simulation::update_frozen_set() {
   const double a_quiet = f.accel_over_g * g;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double ax = p.fx_n[i] * p.inv_mass[i], az = p.fz_n[i] * p.inv_mass[i] + g;
-    const bool balanced = ax * ax + az * az < a_quiet * a_quiet;
+    const bool balanced = ax * ax + az * az < a_quiet * a_quiet && !in_awake_zone(i);
     if (frozen_[i] != 0) {
       if (!balanced) wake_.push_back(static_cast<int>(i));
       continue;
@@ -317,6 +317,18 @@ void Simulation::update_frozen_set() {
       p.vx_mps[i] = p.vz_mps[i] = p.omega_radps[i] = 0.0;
     }
   }
+}
+
+// Whether grain i's surface lies within body_margin_radii radii of a disc body's surface.
+bool Simulation::in_awake_zone(std::size_t i) const {
+  const double margin = options_.freeze.body_margin_radii;
+  if (margin <= 0.0) return false;
+  for (const auto& d : discs_) {
+    const double dx = grains_.x_m[i] - d.body.x_m, dz = grains_.z_m[i] - d.body.z_m;
+    const double reach = d.body.radius_m * (1.0 + margin) + grains_.radius_m[i];
+    if (dx * dx + dz * dz < reach * reach) return true;
+  }
+  return false;
 }
 
 // Wake the listed grains. Outside a full step a frozen grain's pairs with other frozen grains were

@@ -104,5 +104,37 @@ TEST(Freeze, ARicochetKeepsItsOutcomeAndPath) {
   }
 }
 
+// The awake zone: right after a full step no grain within the zone around a moving disc is frozen,
+// while the far bed still freezes.
+TEST(Freeze, TheAwakeZoneAroundADiscStaysAwake) {
+  FreezeOptions f;
+  f.enabled = true;
+  f.body_margin_radii = 1.0;
+  const Bed& bed = tiny_bed();
+  Simulation sim = make_simulation(bed, soft_law(), 2e-6, 0.0, f);
+  DiscBody disc;
+  disc.radius_m = 5e-3;
+  disc.mass_kg = 5e-4;  // about a slab of the grains' density and thickness
+  disc.inertia_kgm2 = 0.5 * disc.mass_kg * disc.radius_m * disc.radius_m;
+  disc.x_m = 0.018;
+  disc.z_m = -disc.radius_m;  // resting on the surface, then pushed sideways
+  disc.vx_mps = 0.2;
+  const int k = sim.add_disc(disc);
+  std::size_t checked = 0;
+  for (int round = 0; round < 10; ++round) {
+    sim.run_steps(f.check_every_steps);
+    const DiscBody& b = sim.disc(k);
+    for (std::size_t i = 0; i < bed.grains.size(); ++i) {
+      const double dx = sim.grains().x_m[i] - b.x_m, dz = sim.grains().z_m[i] - b.z_m;
+      const double reach = 1.8 * b.radius_m + sim.grains().radius_m[i];  // inside the zone by 0.2 R
+      if (dx * dx + dz * dz >= reach * reach) continue;
+      ++checked;
+      EXPECT_FALSE(sim.frozen(i)) << "grain " << i << " at round " << round;
+    }
+  }
+  EXPECT_GT(checked, 50u);
+  EXPECT_GT(sim.frozen_count(), bed.grains.size() / 4);
+}
+
 }  // namespace
 }  // namespace drft::dem

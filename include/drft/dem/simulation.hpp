@@ -36,7 +36,8 @@ class DemStateError : public SolverError {
 // are not evaluated (their force is static). It is woken, with its complete force, as soon as a
 // pair force on it moves from its value at the last full step by more than force_change times the
 // larger of the grain's weight m g and that force (a new contact included), a body (projectile,
-// plate) touches it, or, at a full step, its net force leaves the balance. Every check_every_steps steps, and after every neighbour-list
+// plate) touches it, at a full step it lies in a disc body's awake zone (body_margin_radii), or,
+// at a full step, its net force leaves the balance. Every check_every_steps steps, and after every neighbour-list
 // rebuild, a full step evaluates every pair. Thresholds are scaled with g, so they are the same
 // at every gravity in Froude units.
 struct FreezeOptions {
@@ -49,6 +50,10 @@ struct FreezeOptions {
   // The bed is at rest when the run starts: at step 0 every quiet grain freezes at once (its
   // residual settling motion is dropped) instead of after quiet_checks checks.
   bool at_start = true;
+  // Awake zone: at every full step a grain whose surface lies within body_margin_radii disc radii
+  // of a disc body's surface is woken and kept awake, so that the grains carrying a slow
+  // projectile's small forces are always integrated (0: off, only touched grains wake).
+  double body_margin_radii = 0.0;
 };
 
 struct SimulationOptions {
@@ -140,6 +145,7 @@ class Simulation {
   bool freezing() const { return options_.freeze.enabled; }
   void build_reverse_pairs();
   void wake_grains();
+  bool in_awake_zone(std::size_t i) const;
   void update_frozen_set();
   void check_overlap() const;
   void kick_drift();
