@@ -96,7 +96,9 @@ double clear_the_grains(const Bed& bed, DiscBody& d, double g) {
   return 0.0;
 }
 
-void fill_result(const OutcomeVerdict& v, ImpactResult& r) {
+}  // namespace
+
+void apply_verdict(const OutcomeVerdict& v, ImpactResult& r) {
   r.outcome = v.outcome;
   r.reason = v.reason;
   r.first_contact_s = v.first_contact_s;
@@ -108,8 +110,6 @@ void fill_result(const OutcomeVerdict& v, ImpactResult& r) {
   r.exit_speed_mps = v.exit_speed_mps;
   r.exit_angle_deg = v.exit_angle_deg;
 }
-
-}  // namespace
 
 double launch_x_m(const Bed& bed, const ImpactSpec& spec) {
   return spec.launch.x_m ? *spec.launch.x_m : bed.walls.left_x_m + 0.2 * bed.walls.width_m();
@@ -130,6 +130,29 @@ void check_impact_preconditions(const Bed& bed, const ContactLaw& law, const Imp
   enforce_time_step(ts, spec.allow_coarse_dt);
 }
 
+LaunchState launch_state(const Bed& bed, const ImpactSpec& spec) {
+  LaunchState l;
+  l.speed_mps = launch_speed_mps(bed, spec);
+  l.disc = make_projectile(bed, spec, l.speed_mps);
+  l.nominal_x_m = l.disc.x_m;
+  l.advance_s = clear_the_grains(bed, l.disc, bed.gravity_mps2);
+  return l;
+}
+
+TimeStepChoice impact_time_step(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec) {
+  return choose_time_step(law, bed.grains, largest_speed_mps(bed, spec, launch_speed_mps(bed, spec)), spec.dt_s,
+                          spec.steps_per_contact);
+}
+
+ClassifierGeometry classifier_geometry(const Bed& bed, const ImpactSpec& spec) {
+  ClassifierGeometry geo{bed.gravity_mps2, spec.projectile.radius_m, bed.surface_z_m, std::nullopt, std::nullopt};
+  if (bed.walls.has_sides) {
+    geo.left_limit_m = bed.walls.left_x_m + edge_margin_m(bed);
+    geo.right_limit_m = bed.walls.right_x_m - edge_margin_m(bed);
+  }
+  return geo;
+}
+
 ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec, const ImpactCallbacks& cb) {
   check_impact_preconditions(bed, law, spec);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -139,29 +162,24 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   r.gravity_mps2 = g;
   r.radius_m = R;
   r.angle_rad = spec.launch.angle_rad;
-  r.speed_mps = launch_speed_mps(bed, spec);
+  const LaunchState launch = launch_state(bed, spec);
+  r.speed_mps = launch.speed_mps;
   r.froude = froude(r.speed_mps, g, R);
-  DiscBody disc = make_projectile(bed, spec, r.speed_mps);
-  r.launch_x_m = disc.x_m;
-  const double advance = clear_the_grains(bed, disc, g);
+  const DiscBody& disc = launch.disc;
+  r.launch_x_m = launch.nominal_x_m;
+  const double advance = launch.advance_s;
   r.launch_advance_s = advance;
   r.mass_kg = disc.mass_kg;
   r.mass_per_length_kgpm = disc.mass_kg / per_metre_thickness(bed.mass_model, bed.thickness_m);
 
-  const TimeStepChoice ts = choose_time_step(law, bed.grains, largest_speed_mps(bed, spec, r.speed_mps), spec.dt_s,
-                                             spec.steps_per_contact);
+  const TimeStepChoice ts = impact_time_step(bed, law, spec);
   r.dt_s = ts.dt_s;
   r.collision_duration_s = ts.contact_time_s;
   r.dt_warning = ts.warning;
 
   Simulation sim = make_simulation(bed, law, ts.dt_s, 0.0, spec.freeze);
   const int k = sim.add_disc(disc);
-  ClassifierGeometry geo{g, R, bed.surface_z_m, std::nullopt, std::nullopt};
-  if (bed.walls.has_sides) {
-    geo.left_limit_m = bed.walls.left_x_m + edge_margin_m(bed);
-    geo.right_limit_m = bed.walls.right_x_m - edge_margin_m(bed);
-  }
-  ImpactClassifier classifier(spec.outcome, geo);
+  ImpactClassifier classifier(spec.outcome, classifier_geometry(bed, spec));
   const std::int64_t frame_every =
       cb.frame_every_s > 0.0 ? std::max<std::int64_t>(1, std::llround(cb.frame_every_s / ts.dt_s)) : 0;
   if (cb.frame && frame_every > 0) cb.frame(sim);
@@ -178,14 +196,14 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
     if (cb.frame && frame_every > 0 && sim.steps() % frame_every == 0) cb.frame(sim);
     if (cb.progress && sim.steps() % 1000 == 0) cb.progress(s.t_s, classifier.t_max_s());
     if (!(sim.time_s() > t_before)) {  // dt below the resolution of t: the run cannot advance
-      fill_result(classifier.verdict(), r);
+      apply_verdict(classifier.verdict(), r);
       r.outcome = Outcome::Unresolved;
       r.reason = "clock: the time step no longer advances the time";
       r.end_time_s = s.t_s;
       break;
     }
     done = classifier.update(s);
-    if (done) fill_result(classifier.verdict(), r);
+    if (done) apply_verdict(classifier.verdict(), r);
   }
   if (r.trajectory.back().t_s != s.t_s) r.trajectory.push_back(sample(s));
   if (cb.frame && frame_every > 0 && sim.steps() % frame_every != 0) cb.frame(sim);

@@ -238,6 +238,7 @@ void add_dem_command(CLI::App& app, int& exit_code) {
           "Exit status: 0 success, 2 bad usage or config, 3 runtime failure.",
           &run_intrude, exit_code);
   add_dem_map_command(*dem, exit_code);
+  add_dem_lammps_commands(*dem, exit_code);
 }
 
 }  // namespace drft::cli

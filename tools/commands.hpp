@@ -10,6 +10,7 @@ void add_run_command(CLI::App& app, int& exit_code);        // tools/cmd_run.cpp
 void add_map_command(CLI::App& app, int& exit_code);        // tools/cmd_map.cpp
 void add_dem_command(CLI::App& app, int& exit_code);        // tools/cmd_dem.cpp
 void add_dem_map_command(CLI::App& dem, int& exit_code);    // tools/cmd_dem_map.cpp (under `dem`)
+void add_dem_lammps_commands(CLI::App& dem, int& exit_code);  // tools/cmd_dem_lammps.cpp (under `dem`)
 void add_calibrate_command(CLI::App& app, int& exit_code);  // tools/cmd_calibrate.cpp
 
 }  // namespace drft::cli

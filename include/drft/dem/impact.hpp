@@ -21,6 +21,7 @@
 #include "drft/dem/bed.hpp"
 #include "drft/dem/impact_outcome.hpp"
 #include "drft/dem/simulation.hpp"
+#include "drft/dem/time_step.hpp"
 
 namespace drft::dem {
 
@@ -93,6 +94,23 @@ struct ImpactCallbacks {
 double launch_x_m(const Bed& bed, const ImpactSpec& spec);
 // Throws ConfigError (launch.x_m, time.dt_s) when the run would be meaningless (see above).
 void check_impact_preconditions(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec);
+
+// The projectile at the start of the run (docs/dem.md, launch): the nominal launch state moved back
+// along its free-flight parabola by `advance_s` until it touches no grain. Other engines (the LAMMPS
+// export) start from exactly this state.
+struct LaunchState {
+  DiscBody disc;             // position, velocity, spin, mass and inertia at the start of the run
+  double advance_s = 0.0;    // the start precedes the nominal launch (t = 0) by this much
+  double nominal_x_m = 0.0;  // centre x at t = 0
+  double speed_mps = 0.0;    // launch speed |v0|
+};
+LaunchState launch_state(const Bed& bed, const ImpactSpec& spec);
+// The time step of an impact (t_c / steps_per_contact at the largest expected speed, or time.dt_s).
+TimeStepChoice impact_time_step(const Bed& bed, const ContactLaw& law, const ImpactSpec& spec);
+// The classifier geometry of an impact on this bed (surface, bed_edge limits).
+ClassifierGeometry classifier_geometry(const Bed& bed, const ImpactSpec& spec);
+// Copies a classifier verdict into a result (outcome, reason, times, depths, exit state).
+void apply_verdict(const OutcomeVerdict& v, ImpactResult& r);
 
 // Runs one impact on a copy of the bed's state; `bed` is not modified. Checks the
 // preconditions first; throws DemStateError when the state becomes unphysical.

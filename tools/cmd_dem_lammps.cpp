@@ -1,0 +1,129 @@
+// drft dem export-lammps CONFIG -o DIR: a `dem impact` case as a LAMMPS deck;
+// drft dem classify-lammps DIR: the LAMMPS run judged by drft's outcome rules (docs/dem.md, "LAMMPS bridge").
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "drft/common/atomic_file.hpp"
+#include "drft/common/error.hpp"
+#include "drft/common/metadata.hpp"
+#include "drft/common/units.hpp"
+#include "drft/dem/bed_io.hpp"
+#include "drft/dem/dem_config.hpp"
+#include "drft/dem/dem_output.hpp"
+#include "drft/dem/lammps_classify.hpp"
+#include "drft/dem/lammps_deck.hpp"
+
+namespace drft::cli {
+
+namespace {
+
+using namespace drft::dem;
+
+struct ExportOptions {
+  JobOptions job;
+  std::string release = "2021";
+  double duration_s = 0.0;
+};
+
+int run_export(const ExportOptions& o) {
+  const nlohmann::json root = load_config(o.job);
+  if (root.is_object() && root.contains("body")) {
+    throw ConfigError("body", "body: `dem intrude` configs cannot be exported yet (only `dem impact`)");
+  }
+  const std::string dir = std::filesystem::path(o.job.config).parent_path().string();
+  const ImpactJob job = read_impact_job(root, dir);
+  LammpsExportOptions opts;
+  opts.release = parse_lammps_release(o.release);
+  opts.duration_s = o.duration_s;
+  const Bed bed = load_bed(job.bed_path);
+  const nlohmann::json m = export_impact_deck(job, bed, opts, o.job.out_dir);
+  if (!o.job.quiet) {
+    std::printf("export-lammps: %zu grains + projectile, dt %.4g s, %lld steps (%.4g s), LAMMPS %s conventions\n",
+                bed.grains.size(), m.at("dt_s").get<double>(), m.at("run_steps").get<long long>(),
+                m.at("duration_s").get<double>(), o.release.c_str());
+    std::printf("  pair_coeff * * %s\n", m.at("pair_coeff").get<std::string>().c_str());
+    for (const auto& n : m.at("not_mapped")) std::printf("  not mapped: %s\n", n.get<std::string>().c_str());
+    std::printf("  wrote %s/{bed.data,in.lammps,lammps_export.json,run_all.sh}; run: NP=2 %s/run_all.sh, then "
+                "drft dem classify-lammps %s\n",
+                o.job.out_dir.c_str(), o.job.out_dir.c_str(), o.job.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+struct ClassifyOptions {
+  std::string dir;
+  std::string out_dir;  // empty: DIR
+  bool quiet = false;
+};
+
+nlohmann::json engine_json(const nlohmann::json& m, const LammpsRunCost& c) {
+  return {{"name", "lammps"},
+          {"release_conventions", m.at("lammps_release")},
+          {"version", c.version},
+          {"ranks", c.ranks},
+          {"steps_run", c.steps},
+          {"loop_seconds", c.loop_seconds},
+          {"pair_coeff", m.at("pair_coeff")},
+          {"wall_model", m.at("wall_model")},
+          {"not_mapped", m.at("not_mapped")}};
+}
+
+int run_classify(const ClassifyOptions& o) {
+  const nlohmann::json m = read_lammps_manifest(o.dir);
+  const std::vector<ProjectileState> states = read_lammps_projectile_dump(o.dir + "/projectile.dump", m);
+  ImpactResult r = classify_lammps_states(m, states);
+  const LammpsRunCost cost = read_lammps_log(o.dir + "/log.lammps");
+  r.wall_seconds = cost.loop_seconds;
+  r.cpu_seconds = cost.loop_seconds * std::max(1, cost.ranks);
+  const std::string out = o.out_dir.empty() ? o.dir : o.out_dir;
+  ensure_directory(out);
+  write_trajectory_csv(out + "/trajectory.csv", r);
+  const std::size_t grains = m.at("grains").get<std::size_t>();
+  nlohmann::json summary = {{"command", "dem classify-lammps"}};
+  summary.update(impact_result_json(r, grains));
+  summary["engine"] = engine_json(m, cost);
+  summary["config"] = m.at("config");
+  summary["metadata"] = run_metadata();
+  write_file_atomic(out + "/summary.json", summary.dump(2) + "\n");
+  if (!o.quiet) {
+    const double R = r.radius_m;
+    std::printf("%s (%s): Fr %.4g, %.4g deg (LAMMPS, %d ranks, %.3g s loop): max depth %.3f R, end t %.4g s\n",
+                to_string(r.outcome).c_str(), r.reason.c_str(), r.froude, rad_to_deg(r.angle_rad), cost.ranks,
+                cost.loop_seconds, r.max_depth_m / R, r.end_time_s);
+    std::printf("  wrote %s/summary.json, %s/trajectory.csv\n", out.c_str(), out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_dem_lammps_commands(CLI::App& dem, int& exit_code) {
+  auto eo = std::make_shared<ExportOptions>();
+  CLI::App* ex = dem.add_subcommand("export-lammps", "Write a `dem impact` case as a LAMMPS deck (data file, input "
+                                                     "script, manifest, run_all.sh)");
+  add_job_options(*ex, eo->job, "out/lammps");
+  ex->add_option("--lammps-release", eo->release,
+                 "Contact-law conventions of the LAMMPS that will run it: 2021 (29 Sep 2021, Debian) or 2026")
+      ->capture_default_str();
+  ex->add_option("--duration-s", eo->duration_s,
+                 "Simulated time after the nominal launch [s] (default: outcome.t_max_scaled sqrt(R/g))");
+  ex->footer("Example:\n  drft dem export-lammps data/configs/dem_impact.json -o out/lammps\n"
+             "  NP=2 out/lammps/run_all.sh && drft dem classify-lammps out/lammps\n"
+             "Exit status: 0 success, 2 bad usage, bad config or an option with no LAMMPS equivalent.");
+  ex->callback([eo, &exit_code]() { exit_code = guarded([&] { return run_export(*eo); }); });
+
+  auto co = std::make_shared<ClassifyOptions>();
+  CLI::App* cl = dem.add_subcommand("classify-lammps", "Judge a LAMMPS run of an exported deck by drft's outcome "
+                                                       "rules: summary.json + trajectory.csv");
+  cl->add_option("DIR", co->dir, "Directory written by export-lammps, after the LAMMPS run")->required();
+  cl->add_option("-o,--out", co->out_dir, "Output directory (default DIR)");
+  cl->add_flag("-q,--quiet", co->quiet, "No summary line on stdout");
+  cl->footer("Example:\n  drft dem classify-lammps out/lammps\n"
+             "Exit status: 0 success (any outcome), 2 bad usage or a missing or malformed LAMMPS output.");
+  cl->callback([co, &exit_code]() { exit_code = guarded([&] { return run_classify(*co); }); });
+}
+
+}  // namespace drft::cli
