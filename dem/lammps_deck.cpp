@@ -72,7 +72,7 @@ void script_header(std::ostream& o, const DeckInputs& d) {
     << "units si\ndimension 2\nboundary f fm p\natom_style sphere\natom_modify map array\n"
     << "comm_modify vel yes\nnewton off\nread_data bed.data\n"
     << "timestep " << num(d.ts.dt_s) << "\n"
-    << "neighbor " << num(0.3 * bed.grains.mean_radius()) << " bin\n"
+    << "neighbor " << num(0.3 * bed.grains.mean_radius()) << " multi\n"
     << "neigh_modify delay 0 every 1 check yes\n";
 }
 

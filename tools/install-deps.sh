@@ -2,7 +2,7 @@
 # Install every Debian package drft needs to build, test and benchmark.
 # Idempotent: does nothing (no apt-get update) when all packages are present.
 #   tools/install-deps.sh          build + test dependencies
-#   DRFT_EXTRA_PACKAGES="lammps" tools/install-deps.sh   also optional extras
+#   DRFT_EXTRA_PACKAGES="pkg ..." tools/install-deps.sh   also optional extras
 set -euo pipefail
 
 packages=(
@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libcairo2-dev libopenmpi-dev openmpi-bin
   python3
+  lammps   # provides lmp: the LAMMPS bridge tests (docs/dem.md, "LAMMPS bridge"); they skip without it
 )
 # shellcheck disable=SC2206
 extra=(${DRFT_EXTRA_PACKAGES:-})

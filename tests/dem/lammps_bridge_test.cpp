@@ -7,7 +7,10 @@
 //   BedImpact           a ~300-grain bed, Fr 4 at 45 deg, LAMMPS on 2 MPI ranks: same outcome,
 //                       trajectories within a stated tolerance over the first contact.
 //   DataFileRoundTrip   the exported data file imported by drft's bed importer gives the same grains.
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "drft/common/units.hpp"
+#include "drft/dem/bed.hpp"
 #include "drft/dem/bed_io.hpp"
 #include "drft/dem/impact.hpp"
 #include "drft/dem/lammps_classify.hpp"
@@ -31,8 +35,8 @@ bool have_lammps() { return std::system("command -v lmp > /dev/null 2>&1") == 0;
 
 #define SKIP_WITHOUT_LAMMPS()                                                                            \
   if (!have_lammps())                                                                                   \
-  GTEST_SKIP() << "lmp not found: install the Debian lammps package (DRFT_EXTRA_PACKAGES=lammps "      \
-                  "tools/install-deps.sh) to run the LAMMPS comparison"
+  GTEST_SKIP() << "lmp not found: install the Debian lammps package (tools/install-deps.sh) to run "     \
+                  "the LAMMPS comparison"
 
 fs::path work_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("drft_lammps_" + name + "_" + std::to_string(::getpid()));
@@ -153,6 +157,106 @@ TEST_P(TwoGrain, StepByStepAgreement) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lammps, TwoGrain, ::testing::Values(0, 1, 2));
+
+// A 300-grain slab bed (E = 1e7 Pa, as the paper's), settled by drft.
+Bed small_bed() {
+  ContactParams p;
+  p.youngs_modulus_pa = 1e7;
+  DepositSpec s;
+  s.grain_count = 300;
+  s.mean_diameter_m = 2.4e-3;
+  s.width_m = 25 * s.mean_diameter_m;
+  s.seed = 7;
+  return build_bed(s, make_contact_law(p));
+}
+
+double time_of_max_depth(const ImpactResult& r) {
+  double z = -1e300, t = 0.0;
+  for (const TrajectorySample& q : r.trajectory) {
+    if (q.z_m > z) z = q.z_m, t = q.t_s;
+  }
+  return t;
+}
+
+TEST(LammpsBridge, BedImpactAgreesWithDrft) {
+  SKIP_WITHOUT_LAMMPS();
+  const Bed bed = small_bed();
+  ContactParams contact;
+  contact.youngs_modulus_pa = 1e7;
+  ImpactSpec spec;
+  spec.projectile = {2 * 2.4e-3, 2500.0, 0.5};
+  spec.launch.froude = 4.0;
+  spec.launch.angle_rad = deg_to_rad(45.0);
+  spec.sample_every_steps = 10;
+  const ImpactResult ours = run_impact(bed, make_contact_law(contact), spec);
+  const double R = spec.projectile.radius_m, window = std::sqrt(R / bed.gravity_mps2);
+  const fs::path dir = work_dir("bed_impact");
+  LammpsExportOptions opts;
+  opts.duration_s = 1.5 * ours.end_time_s + 2.0 * window;
+  const nlohmann::json m = export_impact_deck(job_for(contact, spec), bed, opts, dir.string());
+  run_lammps(dir, 2);
+  const std::vector<ProjectileState> states = read_lammps_projectile_dump((dir / "projectile.dump").string(), m);
+  const ImpactResult theirs = classify_lammps_states(m, states);
+  const LammpsRunCost cost = read_lammps_log((dir / "log.lammps").string());
+  // Over the first contact (first touch to drft's deepest point) the paths follow each other: they
+  // differ only through the bed's spring history (LAMMPS starts with empty springs, so the bed
+  // sags by micrometres as friction reloads) and round-off, which the many-contact dynamics
+  // amplify; after that the paths drift apart as any two runs of a granular bed do.
+  const double t0 = ours.first_contact_s, t1 = time_of_max_depth(ours);
+  double dx = 0.0, dz = 0.0;
+  const std::size_t n = std::min(ours.trajectory.size(), theirs.trajectory.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const TrajectorySample& a = ours.trajectory[k];
+    const TrajectorySample& b = theirs.trajectory[k];
+    if (a.t_s < t0 || a.t_s > t1) continue;
+    dx = std::max(dx, std::fabs(a.x_m - b.x_m) / R);
+    dz = std::max(dz, std::fabs(a.z_m - b.z_m) / R);
+  }
+  std::printf("300-grain impact, Fr 4 / 45 deg: drft %s (%s) max depth %.4f R end %.4g s, %lld steps, %.3g s CPU; "
+              "LAMMPS %s (%s) max depth %.4f R end %.4g s, %lld steps, %.3g s loop on %d ranks; first contact "
+              "%.4g..%.4g s: max |dx| %.3g R, |dz| %.3g R\n",
+              to_string(ours.outcome).c_str(), ours.reason.c_str(), ours.max_depth_m / R, ours.end_time_s,
+              static_cast<long long>(ours.steps), ours.cpu_seconds, to_string(theirs.outcome).c_str(),
+              theirs.reason.c_str(), theirs.max_depth_m / R, theirs.end_time_s, static_cast<long long>(cost.steps),
+              cost.loop_seconds, cost.ranks, t0, t1, dx, dz);
+  EXPECT_EQ(to_string(theirs.outcome), to_string(ours.outcome));
+  EXPECT_NEAR(theirs.first_contact_s, ours.first_contact_s, 2.0 * ours.dt_s * spec.sample_every_steps);
+  EXPECT_LT(dx, 0.02);
+  EXPECT_LT(dz, 0.02);
+  EXPECT_NEAR(theirs.max_depth_m / R, ours.max_depth_m / R, 0.1);
+  fs::remove_all(dir);
+}
+
+TEST(LammpsBridge, DataFileRoundTripsThroughTheBedImporter) {
+  const Bed bed = load_bed(std::string(DRFT_SOURCE_DIR) + "/data/beds/dem_small.bed");
+  const fs::path dir = work_dir("round_trip");
+  const std::string path = (dir / "bed.data").string();
+  write_lammps_data(path, bed, {bed.walls.left_x_m - 0.01, bed.walls.right_x_m + 0.01, -bed.walls.floor_z_m - 0.01, 0.05});
+  ImportOptions o;
+  o.format = ImportFormat::LammpsData;
+  o.mass_model = bed.mass_model;
+  o.thickness_m = bed.thickness_m;
+  o.density_kgpm3 = bed.density_kgpm3;
+  o.inertia_factor = bed.inertia_factor;
+  const Bed back = import_bed(path, o);
+  ASSERT_EQ(back.grains.size(), bed.grains.size());
+  // The importer re-measures the surface (a vertical shift) and re-sorts: match grains by x and radius.
+  auto key = [](const Particles& p) {
+    std::vector<std::array<double, 4>> v;
+    for (std::size_t i = 0; i < p.size(); ++i) v.push_back({p.x_m[i], p.radius_m[i], p.z_m[i], p.mass_kg[i]});
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  const auto a = key(bed.grains), b = key(back.grains);
+  const double shift = b[0][2] - a[0][2];
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i][0], b[i][0]) << i;
+    ASSERT_EQ(a[i][1], b[i][1]) << i;
+    ASSERT_NEAR(b[i][2] - a[i][2], shift, 1e-15) << i;
+    ASSERT_DOUBLE_EQ(a[i][3], b[i][3]) << i;
+  }
+  fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace drft::dem
