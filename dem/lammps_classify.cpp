@@ -115,14 +115,17 @@ std::vector<ProjectileState> read_lammps_projectile_dump(const std::string& path
   int line = 0;
   long long step = -1;
   Columns cols;
+  bool atoms = false;  // inside an ITEM: ATOMS block
   while (std::getline(in, s)) {
     ++line;
+    if (s.rfind("ITEM:", 0) == 0) atoms = false;
     if (s.rfind("ITEM: TIMESTEP", 0) == 0) {
       if (!std::getline(in, s) || !(std::istringstream(s) >> step)) bad(path, line + 1, "bad timestep");
       ++line;
     } else if (s.rfind("ITEM: ATOMS", 0) == 0) {
       cols = parse_columns(s, path, line);
-    } else if (s.rfind("ITEM:", 0) != 0 && cols.count > 0) {
+      atoms = true;
+    } else if (atoms) {
       std::istringstream ls(s);
       std::vector<double> v;
       for (double d; ls >> d;) v.push_back(d);

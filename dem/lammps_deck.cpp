@@ -229,7 +229,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 np="${NP:-1}"
 lmp="${LMP:-lmp}"
-mpi=(mpirun -np "$np")
+mpi=(mpirun -np "$np" --bind-to none)
 if [ "$(id -u)" -eq 0 ]; then mpi+=(--allow-run-as-root); fi
 if [ "$np" -gt "$(nproc)" ]; then mpi+=(--oversubscribe); fi
 find "$here" -name in.lammps -print0 | sort -z | while IFS= read -r -d '' deck; do
