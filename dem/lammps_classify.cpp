@@ -182,6 +182,7 @@ ImpactResult classify_lammps_states(const nlohmann::json& m, const std::vector<P
     r.end_time_s = r.trajectory.back().t_s;
   }
   r.steps = std::llround((r.trajectory.back().t_s + advance) / dt);
+  r.integrated_grain_steps = static_cast<double>(r.steps) * m.at("grains").get<double>();  // LAMMPS moves every grain
   return r;
 }
 
