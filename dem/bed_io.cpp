@@ -176,7 +176,9 @@ ImportFormat parse_import_format(const std::string& s) {
   if (s == "lammps_dump") return ImportFormat::LammpsDump;
   if (s == "lammps_data") return ImportFormat::LammpsData;
   if (s == "table") return ImportFormat::Table;
-  return ImportFormat::Auto;
+  if (s == "auto") return ImportFormat::Auto;
+  throw ConfigError("import.format",
+                    "import.format = \"" + s + "\": unknown choice; valid: auto, lammps_dump, lammps_data, table");
 }
 
 namespace {

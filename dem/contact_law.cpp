@@ -5,35 +5,11 @@
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
+#include "drft/dem/contact_models.hpp"
 
 namespace drft::dem {
 
 namespace {
-
-const std::vector<std::string> kNormalNames = {"hertz_material", "hooke"};
-const std::vector<std::string> kDampingNames = {"tsuji", "tsuji_legacy", "coeff_restitution",
-                                                "viscoelastic", "none"};
-const std::vector<std::string> kTangentialNames = {"mindlin", "linear_history", "none"};
-const std::vector<std::string> kRollingNames = {"none", "sds"};
-
-NormalModel parse_normal(const std::string& s) {
-  return s == "hooke" ? NormalModel::Hooke : NormalModel::HertzMaterial;
-}
-DampingModel parse_damping(const std::string& s) {
-  if (s == "tsuji") return DampingModel::Tsuji;
-  if (s == "tsuji_legacy") return DampingModel::TsujiLegacy;
-  if (s == "coeff_restitution") return DampingModel::CoeffRestitution;
-  if (s == "viscoelastic") return DampingModel::Viscoelastic;
-  return DampingModel::None;
-}
-TangentialModel parse_tangential(const std::string& s) {
-  if (s == "mindlin") return TangentialModel::Mindlin;
-  if (s == "linear_history") return TangentialModel::LinearHistory;
-  return TangentialModel::None;
-}
-RollingModel parse_rolling(const std::string& s) {
-  return s == "sds" ? RollingModel::Sds : RollingModel::None;
-}
 
 bool uses_restitution(DampingModel d) {
   return d == DampingModel::Tsuji || d == DampingModel::TsujiLegacy ||
@@ -42,26 +18,10 @@ bool uses_restitution(DampingModel d) {
 
 }  // namespace
 
-std::string to_string(NormalModel m) { return m == NormalModel::Hooke ? "hooke" : "hertz_material"; }
-std::string to_string(DampingModel m) {
-  switch (m) {
-    case DampingModel::None: return "none";
-    case DampingModel::Viscoelastic: return "viscoelastic";
-    case DampingModel::Tsuji: return "tsuji";
-    case DampingModel::TsujiLegacy: return "tsuji_legacy";
-    case DampingModel::CoeffRestitution: return "coeff_restitution";
-  }
-  return "none";
-}
-std::string to_string(TangentialModel m) {
-  switch (m) {
-    case TangentialModel::None: return "none";
-    case TangentialModel::LinearHistory: return "linear_history";
-    case TangentialModel::Mindlin: return "mindlin";
-  }
-  return "none";
-}
-std::string to_string(RollingModel m) { return m == RollingModel::Sds ? "sds" : "none"; }
+std::string to_string(NormalModel m) { return model_of(normal_models(), m).name; }
+std::string to_string(DampingModel m) { return model_of(damping_models(), m).name; }
+std::string to_string(TangentialModel m) { return model_of(tangential_models(), m).name; }
+std::string to_string(RollingModel m) { return model_of(rolling_models(), m).name; }
 
 double tsuji_alpha(double e) {
   const double e2 = e * e, e3 = e2 * e, e4 = e3 * e, e5 = e4 * e, e6 = e5 * e;
@@ -70,48 +30,15 @@ double tsuji_alpha(double e) {
 
 ContactParams read_contact_params(ConfigReader& r) {
   ContactParams p;
-  p.normal = parse_normal(r.choice("normal", "hertz_material", kNormalNames));
-  p.damping = parse_damping(r.choice("damping", "tsuji", kDampingNames));
-  p.tangential = parse_tangential(r.choice("tangential", "mindlin", kTangentialNames));
-  p.rolling = parse_rolling(r.choice("rolling", "none", kRollingNames));
+  p.normal = read_model(r, "normal", "hertz_material", normal_models(), p).id;
+  p.damping = read_model(r, "damping", "tsuji", damping_models(), p).id;
+  p.tangential = read_model(r, "tangential", "mindlin", tangential_models(), p).id;
+  p.rolling = read_model(r, "rolling", "none", rolling_models(), p).id;
   p.youngs_modulus_pa = r.number("youngs_modulus_pa", p.youngs_modulus_pa, Range::positive("Pa"));
   p.poisson_ratio = r.number("poisson_ratio", p.poisson_ratio, {0.0, 0.5, false, true, ""});
-  if (p.normal == NormalModel::Hooke) {
-    p.hooke_stiffness_npm = r.require_number("hooke_stiffness_npm", Range::positive("N/m"));
-  } else if (r.has("hooke_stiffness_npm")) {
-    r.fail("hooke_stiffness_npm", "only used with normal = \"hooke\"");
-  }
-  if (uses_restitution(p.damping)) {
-    p.restitution = r.number("restitution", p.restitution, Range::open_closed(0.0, 1.0));
-  } else if (r.has("restitution")) {
-    r.fail("restitution", "only used with damping tsuji, tsuji_legacy or coeff_restitution");
-  }
-  if (p.damping == DampingModel::Viscoelastic) {
-    p.viscoelastic_damping = r.require_number("viscoelastic_damping", Range::non_negative("1/(m s)"));
-  } else if (r.has("viscoelastic_damping")) {
-    r.fail("viscoelastic_damping", "only used with damping = \"viscoelastic\"");
-  }
-  const Json* kt = r.raw("tangential_stiffness");
-  if (kt != nullptr && !kt->is_null()) {
-    p.tangential_stiffness = ConfigReader::check_number(
-        *kt, r.path_of("tangential_stiffness"),
-        Range::positive(p.tangential == TangentialModel::Mindlin ? "Pa" : "N/m"));
-  }
-  if (p.tangential == TangentialModel::LinearHistory && p.tangential_stiffness < 0.0) {
-    r.fail("tangential_stiffness", "required for tangential = \"linear_history\" [N/m]");
-  }
   p.tangential_damping_ratio =
       r.number("tangential_damping_ratio", p.tangential_damping_ratio, Range::non_negative());
   p.friction = r.number("friction", p.friction, Range::non_negative());
-  if (p.rolling == RollingModel::Sds) {
-    p.rolling_stiffness_npm = r.require_number("rolling_stiffness_npm", Range::non_negative("N/m"));
-    p.rolling_damping_nspm = r.number("rolling_damping_nspm", 0.0, Range::non_negative("N s/m"));
-    p.rolling_friction = r.require_number("rolling_friction", Range::non_negative());
-  } else {
-    for (const char* k : {"rolling_stiffness_npm", "rolling_damping_nspm", "rolling_friction"}) {
-      if (r.has(k)) r.fail(k, "only used with rolling = \"sds\"");
-    }
-  }
   p.limit_damping = r.boolean("limit_damping", false);
   r.finish();
   return p;
@@ -159,24 +86,10 @@ ContactLaw make_contact_law(const ContactParams& p) {
   const double E = p.youngs_modulus_pa, nu = p.poisson_ratio;
   law.e_eff_pa = E / (2.0 * (1.0 - nu * nu));
   law.g_eff_pa = E / (4.0 * (2.0 - nu) * (1.0 + nu));
-  law.normal_coef = p.normal == NormalModel::Hooke ? p.hooke_stiffness_npm : 4.0 / 3.0 * law.e_eff_pa;
-  switch (p.damping) {
-    case DampingModel::None: law.damp_coef = 0.0; break;
-    case DampingModel::Viscoelastic: law.damp_coef = p.viscoelastic_damping; break;
-    case DampingModel::TsujiLegacy: law.damp_coef = tsuji_alpha(p.restitution); break;
-    case DampingModel::Tsuji: law.damp_coef = std::sqrt(2.0) * tsuji_alpha(p.restitution); break;
-    case DampingModel::CoeffRestitution: {
-      const double l = std::log(p.restitution);
-      const double base = -l / std::sqrt(kPi * kPi + l * l);
-      law.damp_coef = p.normal == NormalModel::Hooke ? 2.0 * base : std::sqrt(5.0) * base;
-      break;
-    }
-  }
-  if (p.tangential == TangentialModel::Mindlin) {
-    law.tangential_coef = p.tangential_stiffness > 0.0 ? p.tangential_stiffness : 8.0 * law.g_eff_pa;
-  } else if (p.tangential == TangentialModel::LinearHistory) {
-    law.tangential_coef = p.tangential_stiffness;
-  }
+  auto coef = [&](auto coefficient) { return coefficient != nullptr ? coefficient(p, law) : 0.0; };
+  law.normal_coef = coef(model_of(normal_models(), p.normal).coefficient);
+  law.damp_coef = coef(model_of(damping_models(), p.damping).coefficient);
+  law.tangential_coef = coef(model_of(tangential_models(), p.tangential).coefficient);
   return law;
 }
 

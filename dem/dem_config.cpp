@@ -35,15 +35,20 @@ SettleSpec read_settle(ConfigReader& r, SettleSpec s) {
   return s;
 }
 
-void read_time(ConfigReader& root, double& dt, double& steps_per_contact, bool& allow_coarse,
+// max_steps: time.max_steps, or nullptr where the key does not apply (a DEM map).
+void read_time(ConfigReader& root, double& dt, double& steps_per_contact, bool& allow_coarse, double* max_steps,
                nlohmann::json& resolved) {
   if (auto r = root.optional_object("time")) {
     dt = r->number("dt_s", dt, Range::non_negative("s"));
     steps_per_contact = r->number("steps_per_contact", steps_per_contact, Range::closed(5.0, 1e5));
     allow_coarse = r->boolean("allow_coarse_dt", allow_coarse);
+    if (max_steps != nullptr) {
+      *max_steps = static_cast<double>(r->integer("max_steps", static_cast<long long>(*max_steps), 1, 1000000000000LL));
+    }
     r->finish();
   }
   resolved["time"] = {{"dt_s", dt}, {"steps_per_contact", steps_per_contact}, {"allow_coarse_dt", allow_coarse}};
+  if (max_steps != nullptr) resolved["time"]["max_steps"] = *max_steps;
 }
 
 OutputSpec read_output(ConfigReader& root, nlohmann::json& resolved, int default_every) {
@@ -55,11 +60,14 @@ OutputSpec read_output(ConfigReader& root, nlohmann::json& resolved, int default
     const std::string f = r->choice("frames", "both", {"both", "dump", "vtk", "none"});
     o.frames = f == "dump" ? FrameFormat::Dump : f == "vtk" ? FrameFormat::Vtk : f == "none" ? FrameFormat::None
                                                                                           : FrameFormat::Both;
+    o.limits.max_rows = static_cast<double>(r->integer("max_rows", static_cast<long long>(o.limits.max_rows), 1, 100000000));
+    o.limits.max_frames = static_cast<double>(r->integer("max_frames", static_cast<long long>(o.limits.max_frames), 1, 1000000));
     r->finish();
   }
   const char* names[] = {"none", "dump", "vtk", "both"};
   resolved["output"] = {{"sample_every_steps", o.sample_every_steps}, {"frame_every_s", o.frame_every_s},
-                        {"frames", names[static_cast<int>(o.frames)]}};
+                        {"frames", names[static_cast<int>(o.frames)]}, {"max_rows", o.limits.max_rows},
+                        {"max_frames", o.limits.max_frames}};
   return o;
 }
 
@@ -178,8 +186,10 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
     job.regravitate = rs;
     res["regravitate"] = {{"gravity_mps2", rs.gravity_mps2}, {"relax", to_json(rs.settle)}};
   }
-  read_time(root, d.dt_s, d.steps_per_contact, d.allow_coarse_dt, res);
+  double max_steps = DemLimits{}.max_steps;
+  read_time(root, d.dt_s, d.steps_per_contact, d.allow_coarse_dt, &max_steps, res);
   job.output = read_output(root, res, 10);
+  job.output.limits.max_steps = max_steps;
   job.bed_file = root.string("bed_file", job.bed_file);
   res["bed_file"] = job.bed_file;
   root.finish();
@@ -261,9 +271,11 @@ ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& di
   s.outcome = ImpactOutcomeOptions{};
   if (auto r = root.optional_object("outcome")) s.outcome = read_impact_outcome(*r);
   res["outcome"] = to_json(s.outcome);
-  read_time(root, s.dt_s, s.steps_per_contact, s.allow_coarse_dt, res);
+  double max_steps = DemLimits{}.max_steps;
+  read_time(root, s.dt_s, s.steps_per_contact, s.allow_coarse_dt, &max_steps, res);
   s.freeze = read_freeze(root, res);
   job.output = read_output(root, res, 10);
+  job.output.limits.max_steps = max_steps;
   s.sample_every_steps = job.output.sample_every_steps;
   root.finish();
   return job;
@@ -321,8 +333,10 @@ IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& 
     job.fit_depth_m = std::make_pair(lo, hi);
     res["fit"] = {{"depth_min_m", lo}, {"depth_max_m", hi}};
   }
-  read_time(root, dt, spc, coarse, res);
+  double max_steps = DemLimits{}.max_steps;
+  read_time(root, dt, spc, coarse, &max_steps, res);
   job.output = read_output(root, res, 100);
+  job.output.limits.max_steps = max_steps;
   job.plate_spec.dt_s = job.disc_spec.dt_s = dt;
   job.plate_spec.steps_per_contact = job.disc_spec.steps_per_contact = spc;
   job.plate_spec.allow_coarse_dt = job.disc_spec.allow_coarse_dt = coarse;
@@ -419,7 +433,7 @@ DemMapSpec read_dem_map_config(const nlohmann::json& root_json, const std::strin
   res["relax"] = to_json(spec.relax);
   if (auto r = root.optional_object("outcome")) spec.impact.outcome = read_impact_outcome(*r);
   res["outcome"] = to_json(spec.impact.outcome);
-  read_time(root, spec.impact.dt_s, spec.impact.steps_per_contact, spec.impact.allow_coarse_dt, res);
+  read_time(root, spec.impact.dt_s, spec.impact.steps_per_contact, spec.impact.allow_coarse_dt, nullptr, res);
   spec.impact.freeze = read_freeze(root, res);
   read_map_output(root, spec);
   root.finish();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
 
 namespace drft::dem {
@@ -19,7 +20,8 @@ std::string to_string(MassModel m) {
 MassModel parse_mass_model(const std::string& s) {
   if (s == "sphere") return MassModel::Sphere;
   if (s == "disc") return MassModel::Disc;
-  return MassModel::Slab;
+  if (s == "slab") return MassModel::Slab;
+  throw ConfigError("mass_model", "mass_model = \"" + s + "\": unknown choice; valid: slab, disc, sphere");
 }
 
 double grain_mass(MassModel model, double density, double r, double thickness_m) {

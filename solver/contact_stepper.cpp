@@ -91,9 +91,9 @@ class CvodeStepper : public ContactStepper {
 // --- Fixed-step classical RK4 (the seed paper's method) ----------------------
 class Rk4Stepper : public ContactStepper {
  public:
-  Rk4Stepper(DiscOde& ode, const SolverOptions& opt) : ode_(ode), dt_(opt.dt_scaled) {}
+  Rk4Stepper(DiscOde& ode, const SolverOptions& opt) : ode_(ode), dt_(opt.dt_scaled), max_steps_(opt.max_steps) {}
 
-  void begin_impact() override {}
+  void begin_impact() override { budget_base_ = counts_.steps; }
 
   void start(double t0, const ScaledState& s) override {
     t_ = t0;
@@ -110,8 +110,12 @@ class Rk4Stepper : public ContactStepper {
     // returns at the first step end at or after tout.
     while (t_ < tout) {
       const double h = dt_;
+      if (!(t_ + h > t_)) return failure(r, "clock: t + dt_scaled == t (step below the resolution of t)");
+      if (counts_.steps - budget_base_ >= max_steps_) {
+        return failure(r, "step limit reached (" + std::to_string(max_steps_) + " steps)");
+      }
       std::array<double, kStateSize> y1;
-      step(y_.data(), h, y1.data());
+      if (!step(y_.data(), h, y1.data())) return failure(r, rhs_message_);
       ode_.roots(t_ + h, y1.data(), g1);
       // Earliest crossing in this step, located by linear interpolation of g.
       int first = -1;
@@ -124,7 +128,7 @@ class Rk4Stepper : public ContactStepper {
       }
       if (first >= 0) {
         const double hf = h * std::clamp(frac, 0.0, 1.0);
-        step(y_.data(), hf, y1.data());
+        if (!step(y_.data(), hf, y1.data())) return failure(r, rhs_message_);
         t_ += hf;
         y_ = y1;
         r.status = StepStatus::Event;
@@ -151,22 +155,52 @@ class Rk4Stepper : public ContactStepper {
   }
 
  private:
-  void step(const double* y, double h, double* out) {
+  // The state at the current time stays where it was on a failure.
+  StepReport& failure(StepReport& r, const std::string& message) const {
+    r.status = StepStatus::Failure;
+    r.message = message;
+    r.t = t_;
+    r.state = from_ode(y_.data());
+    return r;
+  }
+
+  // One RHS evaluation; false (and rhs_message_) on a non-zero return code or a non-finite value
+  // (a fixed step cannot retry smaller, unlike CVODE).
+  bool eval(double t, const double* y, double* ydot) {
+    ++rhs_evals_;
+    const int rc = ode_.rhs(t, y, ydot);
+    if (rc != 0) {
+      rhs_message_ = "fixed_rk4: right-hand side returned " + std::to_string(rc) + " at t = " + std::to_string(t);
+      return false;
+    }
+    for (int i = 0; i < kStateSize; ++i) {
+      if (!std::isfinite(ydot[i])) {
+        rhs_message_ = "fixed_rk4: non-finite right-hand side at t = " + std::to_string(t);
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool step(const double* y, double h, double* out) {
     double k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], tmp[kStateSize];
-    ode_.rhs(t_, y, k1);
-    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + 0.5 * h * k1[i];
-    ode_.rhs(t_ + 0.5 * h, tmp, k2);
-    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + 0.5 * h * k2[i];
-    ode_.rhs(t_ + 0.5 * h, tmp, k3);
-    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + h * k3[i];
-    ode_.rhs(t_ + h, tmp, k4);
-    for (int i = 0; i < kStateSize; ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    rhs_evals_ += 4;
     ++counts_.steps;
+    if (!eval(t_, y, k1)) return false;
+    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + 0.5 * h * k1[i];
+    if (!eval(t_ + 0.5 * h, tmp, k2)) return false;
+    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + 0.5 * h * k2[i];
+    if (!eval(t_ + 0.5 * h, tmp, k3)) return false;
+    for (int i = 0; i < kStateSize; ++i) tmp[i] = y[i] + h * k3[i];
+    if (!eval(t_ + h, tmp, k4)) return false;
+    for (int i = 0; i < kStateSize; ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    return true;
   }
 
   DiscOde& ode_;
   double dt_;
+  long max_steps_;
+  long budget_base_ = 0;     // steps when the current impact began
+  std::string rhs_message_;  // why the last step failed
   int just_fired_ = -1;  // event located at the end of the previous advance
   double t_ = 0;
   std::array<double, kStateSize> y_{};

@@ -34,11 +34,39 @@ struct ImpactSolver::Impl {
 
 namespace {
 
+// Returns of the contact stepper in a row that leave the time unchanged before the run is
+// declared stuck (an event can legitimately return at the time it started from once or twice).
+constexpr int kMaxStalledReturns = 64;
+
+const char* const kClockReason = "clock: the contact loop no longer advances the time";
+const char* const kSamplingReason = "sampling: t + sample_every_scaled == t (spacing below the resolution of t)";
+const char* const kRowsReason = "sampling: more than output.max_rows trajectory rows";
+
+// Rows recorded at events (surface entry, exit, rest, ...) on top of the sample grid that
+// output.max_rows bounds before the run.
+constexpr double kEventRows = 1000;
+
 // Everything one solve accumulates.
 struct Run {
   const ImpactSpec& spec;
   ImpactResult result;
   double next_sample = 0;
+  const char* sampling_stalled = nullptr;  // why sampling cannot go on (no advance, too many rows)
+
+  // The next sample time; false (and sampling_stalled) when it no longer advances.
+  bool advance_sample() {
+    const double next = next_sample + spec.output.sample_every_scaled;
+    if (!(next > next_sample)) {
+      sampling_stalled = kSamplingReason;
+      return false;
+    }
+    if (static_cast<double>(result.trajectory.size()) >= spec.output.max_rows + kEventRows) {
+      sampling_stalled = kRowsReason;
+      return false;
+    }
+    next_sample = next;
+    return true;
+  }
 
   void event(const char* name, double t, const ScaledState& s) { result.events.push_back({name, t, s}); }
   void sample(double t, const ScaledState& s) {
@@ -54,9 +82,9 @@ struct Run {
   // Exact samples of a flight from (t0, s0) over [t0, t1).
   void sample_flight(double t0, const ScaledState& s0, double t1) {
     if (!spec.output.trajectory) return;
-    const double every = spec.output.sample_every_scaled;
-    for (; next_sample < t1; next_sample += every) {
+    for (; next_sample < t1; ) {
       if (next_sample >= t0) sample(next_sample, detail::fly(s0, next_sample - t0));
+      if (!advance_sample()) return;
     }
   }
 };
@@ -94,6 +122,13 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
   ScaledState s = launch_state(launch);
   run.event("launch", t, s);
   bool done = false;
+  int stalled_returns = 0;  // stepper returns in a row that left t unchanged
+  auto stop_unresolved = [&](const char* reason, const char* event) {
+    res.outcome = Outcome::Unresolved;
+    res.reason = reason;
+    run.event(event, t, s);
+    done = true;
+  };
 
   while (!done) {
     // ---- exact free flight to the surface -------------------------------
@@ -102,12 +137,18 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
       run.sample_flight(t, s, t_max);
       s = detail::fly(s, t_max - t);
       t = t_max;
-      res.outcome = Outcome::Unresolved;
-      res.reason = "t_max reached in free flight";
-      run.event("t_max", t, s);
+      if (run.sampling_stalled) {
+        stop_unresolved(run.sampling_stalled, "sampling");
+        break;
+      }
+      stop_unresolved("t_max reached in free flight", "t_max");
       break;
     }
     run.sample_flight(t, s, t + tf);
+    if (run.sampling_stalled) {
+      stop_unresolved(run.sampling_stalled, "sampling");
+      break;
+    }
     s = detail::fly(s, tf);
     s.z = -1.0;  // exactly touching
     t += tf;
@@ -117,14 +158,23 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
 
     // ---- contact phase: integrate with events ---------------------------
     m.stepper->start(t, s);
-    const double every = spec.output.sample_every_scaled;
     const bool dense = spec.output.trajectory;
     while (true) {
-      while (dense && run.next_sample <= t) run.next_sample += every;
+      while (dense && run.next_sample <= t && run.advance_sample()) {
+      }
+      if (run.sampling_stalled) {
+        stop_unresolved(run.sampling_stalled, "sampling");
+        break;
+      }
       const double tout = dense ? std::min(run.next_sample, t_max) : t_max;
       const detail::StepReport r = m.stepper->advance(tout);
+      stalled_returns = r.t > t ? 0 : stalled_returns + 1;
       t = r.t;
       s = r.state;
+      if (stalled_returns > kMaxStalledReturns && r.status != detail::StepStatus::Failure) {
+        stop_unresolved(kClockReason, "clock");
+        break;
+      }
       if (r.status == detail::StepStatus::Failure) {
         res.outcome = Outcome::Unresolved;
         res.reason = "solver failure: " + r.message;
@@ -165,6 +215,7 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
           // Exact ballistic arc until the lowest point is back at the surface (for plots).
           const double t_land = detail::time_to_surface(s);
           run.sample_flight(t, s, std::min(t + t_land, t_max));
+          if (run.sampling_stalled) stop_unresolved(run.sampling_stalled, "sampling");
         }
         break;  // guarded hop: back to free flight
       }
@@ -184,6 +235,14 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
   res.stats.nonlinear_fails = c1.nonlinear_fails - c0.nonlinear_fails;
   res.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
+}
+
+bool is_run_failure(const ImpactResult& r) {
+  if (r.outcome != Outcome::Unresolved) return false;
+  for (const char* prefix : {"solver failure", "clock", "sampling"}) {
+    if (r.reason.rfind(prefix, 0) == 0) return true;
+  }
+  return false;
 }
 
 ImpactResult run_impact(const ImpactSpec& spec) {

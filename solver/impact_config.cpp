@@ -1,7 +1,10 @@
 #include "drft/solver/impact_config.hpp"
 
+#include <cmath>
+
 #include "drft/common/config_reader.hpp"
 #include "drft/common/units.hpp"
+#include "drft/common/work_bounds.hpp"
 
 namespace drft {
 
@@ -46,6 +49,11 @@ SolverOptions read_solver_options(ConfigReader& r) {
   s.dt_scaled = r.number("dt_scaled", s.dt_scaled, Range::open_closed(0.0, 1.0));
   s.max_step_scaled = r.number("max_step_scaled", s.max_step_scaled, Range::open_closed(0.0, 1e6));
   s.initial_step_scaled = r.number("initial_step_scaled", s.initial_step_scaled, Range::open_closed(0.0, 1.0));
+  if (s.method == SolverMethod::FixedRk4) {
+    check_bound({r.path_of("dt_scaled"), s.dt_scaled, s.t_max_scaled / s.dt_scaled,
+                 "fixed steps over t_max_scaled " + json_brief(Json(s.t_max_scaled)), kMaxFixedSteps,
+                 "the clock would stop advancing; raise solver.dt_scaled"});
+  }
   if (auto integ = r.optional_object("integration")) {
     s.integration = read_integration(*integ, s.method);
   } else {
@@ -73,6 +81,7 @@ OutputOptions read_output_options(ConfigReader& r) {
   OutputOptions o;
   o.trajectory = r.boolean("trajectory", o.trajectory);
   o.sample_every_scaled = r.number("sample_every_scaled", o.sample_every_scaled, Range::open_closed(0.0, 1e3));
+  o.max_rows = static_cast<double>(r.integer("max_rows", static_cast<long long>(o.max_rows), 1, 100000000));
   r.finish();
   return o;
 }
@@ -90,6 +99,14 @@ LaunchSpec read_launch(ConfigReader& r, double g, double radius_m) {
   l.spin_scaled = spin * time_scale(g, radius_m);
   r.finish();
   return l;
+}
+
+void check_trajectory_rows(const ImpactSpec& spec) {
+  if (!spec.output.trajectory) return;
+  const double t_max = spec.solver.t_max_scaled, every = spec.output.sample_every_scaled;
+  check_bound({"output.sample_every_scaled", every, std::floor(t_max / every) + 1.0,
+               "trajectory rows over t_max_scaled " + json_brief(Json(t_max)), spec.output.max_rows,
+               "raise output.max_rows or sample less often"});
 }
 
 ImpactSpec read_impact_config(const Json& root, const std::string& config_dir) {
@@ -120,6 +137,7 @@ ImpactSpec read_impact_config(const Json& root, const std::string& config_dir) {
   ConfigReader output_r = output ? *output : ConfigReader(empty, "output");
   spec.output = read_output_options(output_r);
   r.finish();
+  check_trajectory_rows(spec);
   return spec;
 }
 
@@ -164,7 +182,10 @@ Json impact_spec_to_json(const ImpactSpec& spec) {
             {"spin_radps", spec.launch.spin_scaled / tscale}}},
           {"solver", solver_options_to_json(spec.solver)},
           {"outcome", outcome_options_to_json(spec.outcome)},
-          {"output", {{"trajectory", spec.output.trajectory}, {"sample_every_scaled", spec.output.sample_every_scaled}}}};
+          {"output",
+           {{"trajectory", spec.output.trajectory},
+            {"sample_every_scaled", spec.output.sample_every_scaled},
+            {"max_rows", spec.output.max_rows}}}};
 }
 
 }  // namespace drft

@@ -18,6 +18,7 @@
 #include "drft/dem/dem_config.hpp"
 #include "drft/dem/dem_output.hpp"
 #include "drft/dem/time_step.hpp"
+#include "drft/dem/work_bounds.hpp"
 
 namespace drft::cli {
 
@@ -64,12 +65,65 @@ void maybe_regravitate(Bed& bed, const ContactLaw& law, const std::optional<doub
   if (!rep.converged) warn(opts, "relaxation to the new gravity did not reach the kinetic-energy threshold");
 }
 
-// The common start of `dem impact` and `dem intrude`: the job's bed loaded (and re-gravitated when the
-// config asks for another g), the output directory made, and frame output wired into the callbacks.
-template <class Job, class Callbacks>
+std::string seconds(double s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g s", s);
+  return buf;
+}
+
+// Frames are bounded only when they are written.
+double frame_every(const OutputSpec& o) { return o.frames == FrameFormat::None ? 0.0 : o.frame_every_s; }
+
+// The work of `dem impact` on this bed at gravity g: the step the run will take (at the launch speed)
+// over outcome.t_max_scaled.
+DemWork impact_work(const Bed& bed, const ContactLaw& law, const ImpactJob& job, double g) {
+  const ImpactSpec& s = job.impact;
+  const double R = s.projectile.radius_m;
+  const double v = s.launch.speed_mps ? *s.launch.speed_mps : *s.launch.froude * std::sqrt(g * R);
+  DemWork w;
+  w.dt_s = choose_time_step(law, bed.grains, v, s.dt_s, s.steps_per_contact).dt_s;
+  w.duration_s = s.outcome.t_max_scaled * time_scale(g, R);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "outcome.t_max_scaled %.3g (%s)", s.outcome.t_max_scaled, seconds(w.duration_s).c_str());
+  w.duration = buf;
+  w.sample_every_steps = s.sample_every_steps;
+  w.frame_every_s = frame_every(job.output);
+  return w;
+}
+
+// The work of `dem intrude`: the drive over its travel at its speed.
+DemWork intrude_work(const Bed& bed, const ContactLaw& law, const IntrudeJob& job) {
+  const double travel = job.plate ? job.plate_spec.travel_m : job.disc_spec.travel_m;
+  const double speed = job.plate ? job.plate_spec.speed_mps : job.disc_spec.speed_mps;
+  const double dt = job.plate ? job.plate_spec.dt_s : job.disc_spec.dt_s;
+  const double spc = job.plate ? job.plate_spec.steps_per_contact : job.disc_spec.steps_per_contact;
+  DemWork w;
+  w.dt_s = choose_time_step(law, bed.grains, std::max(10.0 * speed, 0.01), dt, spc).dt_s;
+  w.duration_s = travel / speed;
+  w.duration = (job.plate ? "plate" : "disc") + std::string(".travel_m / speed_mps (") + seconds(w.duration_s) + ")";
+  w.sample_every_steps = job.output.sample_every_steps;
+  w.frame_every_s = frame_every(job.output);
+  return w;
+}
+
+// The work of `dem bed`: settling (and relaxing) for at most their max_time_s.
+DemWork bed_work(const BedJob& job, const ContactLaw& law) {
+  DemWork w;
+  w.dt_s = deposit_time_step_s(job.deposit, law);
+  w.duration_s = job.deposit.settle.max_time_s + (job.regravitate ? job.regravitate->settle.max_time_s : 0.0);
+  w.duration = "settle.max_time_s" + std::string(job.regravitate ? " + regravitate.relax.max_time_s" : "") + " (" +
+               seconds(w.duration_s) + ")";
+  return w;
+}
+
+// The common start of `dem impact` and `dem intrude`: the job's bed loaded, the job's work bounded
+// (`check`), the bed re-gravitated when the config asks for another g, the output directory made, and
+// frame output wired into the callbacks.
+template <class Job, class Callbacks, class Check>
 Bed prepare_run(const Job& job, const ContactLaw& law, const JobOptions& opts, nlohmann::json& summary,
-                FrameWriter& fw, Callbacks& cb) {
+                FrameWriter& fw, Callbacks& cb, const Check& check) {
   Bed bed = load_bed(job.bed_path);
+  check(bed);
   ensure_directory(opts.out_dir);
   maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
   fw = frame_writer(opts.out_dir, job.output);
@@ -83,6 +137,7 @@ Bed prepare_run(const Job& job, const ContactLaw& law, const JobOptions& opts, n
 int run_bed(const JobOptions& opts) {
   const BedJob job = read_bed_job(load_config(opts), config_dir(opts));
   const ContactLaw law = make_contact_law(job.contact);
+  if (job.import_path.empty() || job.deposit.dt_s > 0.0) check_dem_work(bed_work(job, law), job.output.limits);
   ensure_directory(opts.out_dir);
   nlohmann::json summary = {{"command", "dem bed"}};
   std::unique_ptr<Progress> bar;
@@ -142,7 +197,10 @@ int run_impact_cmd(const JobOptions& opts) {
   nlohmann::json summary = {{"command", "dem impact"}};
   FrameWriter fw;
   ImpactCallbacks cb;
-  const Bed bed = prepare_run(job, law, opts, summary, fw, cb);
+  const Bed bed = prepare_run(job, law, opts, summary, fw, cb, [&](const Bed& b) {
+    check_impact_preconditions(b, law, job.impact);
+    check_dem_work(impact_work(b, law, job, job.gravity_mps2.value_or(b.gravity_mps2)), job.output.limits);
+  });
   Progress bar("impact", kProgressTicks, progress_enabled(opts));
   cb.progress = progress_fn(bar);
   const ImpactResult r = run_impact(bed, law, job.impact, cb);
@@ -176,7 +234,8 @@ int run_intrude(const JobOptions& opts) {
   nlohmann::json summary = {{"command", "dem intrude"}};
   FrameWriter fw;
   IntrusionCallbacks cb;
-  const Bed bed = prepare_run(job, law, opts, summary, fw, cb);
+  const Bed bed = prepare_run(job, law, opts, summary, fw, cb,
+                              [&](const Bed& b) { check_dem_work(intrude_work(b, law, job), job.output.limits); });
   Progress bar("intrude", kProgressTicks, progress_enabled(opts));
   cb.progress = progress_fn(bar);
   const IntrusionResult r = job.plate ? run_plate_intrusion(bed, law, job.plate_spec, cb)

@@ -32,7 +32,7 @@ int run_once(const JobOptions& opts) {
     if (r.outcome == Outcome::Unresolved) std::printf("  unresolved: %s\n", r.reason.c_str());
     std::printf("  wrote %s/summary.json and %s/trajectory.csv\n", opts.out_dir.c_str(), opts.out_dir.c_str());
   }
-  if (r.outcome == Outcome::Unresolved && r.reason.rfind("solver failure", 0) == 0) return kExitRuntime;
+  if (is_run_failure(r)) return kExitRuntime;
   return kExitOk;
 }
 }  // namespace

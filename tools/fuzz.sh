@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Build the libFuzzer targets (tests/fuzz/) with clang + ASan + UBSan into build-fuzz/ and run
 # them for SECONDS in total, split evenly between the targets.
-#   tools/fuzz.sh SECONDS [TARGET...]     TARGET: fuzz_config fuzz_medium fuzz_bed (default: all)
+#   tools/fuzz.sh SECONDS [TARGET...]     TARGET: fuzz_config fuzz_medium fuzz_bed fuzz_checkpoint fuzz_set
+#                                         (default: all)
 # Seed corpus: data/configs, data/media, the bad-input corpus and tests/fuzz/seeds; the working
 # corpus grows in build-fuzz/corpus/TARGET. Saved regressions in tests/fuzz/regressions/TARGET/
 # are replayed first. A crash, sanitizer report, leak or timeout leaves the input in
@@ -9,12 +10,12 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ $# -lt 1 ] || ! [[ "$1" =~ ^[0-9]+$ ]]; then
-  sed -n '2,8p' "$0" >&2
+  sed -n '2,9p' "$0" >&2
   exit 2
 fi
 total="$1"; shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(fuzz_config fuzz_medium fuzz_bed)
+[ ${#targets[@]} -eq 0 ] && targets=(fuzz_config fuzz_medium fuzz_bed fuzz_checkpoint fuzz_set)
 build="${DRFT_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="${DRFT_JOBS:-$(nproc)}"
 
@@ -32,6 +33,8 @@ seed() {  # seed <target> <dir>: copy the seed files for one target
     fuzz_bed) cp "$root"/tests/fuzz/seeds/bed/* "$root"/tests/data/bad_configs/*.bed \
                  "$root"/tests/data/bad_configs/*.txt "$d"/
               head -c 20000 "$root/data/beds/dem_small.bed" > "$d/dem_small_head.bed" ;;
+    fuzz_checkpoint) cp "$root"/tests/fuzz/seeds/checkpoint/* "$d"/ ;;
+    fuzz_set) cp "$root"/tests/fuzz/seeds/set/* "$d"/ ;;
   esac
 }
 

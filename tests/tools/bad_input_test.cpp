@@ -100,9 +100,15 @@ TEST_P(BadInput, ExitsTwoNamesPathAndRuleWritesNothing) {
   const std::string out = work + "/out";
 
   std::vector<std::string> pre_existing;
+  std::string checkpoint;  // content of a checkpoint placed in the output directory first
   if (c.name == "map_checkpoint_of_other_map") {  // a checkpoint left by another map configuration
+    checkpoint = "drft-map-checkpoint v1 0123456789abcdef\n";
+  } else if (c.name == "map_checkpoint_too_large") {  // larger than any checkpoint of this map
+    checkpoint = "drft-map-checkpoint v1 0123456789abcdef\n" + std::string(1 << 20, 'x') + "\n";
+  }
+  if (!checkpoint.empty()) {
     fs::create_directories(out);
-    std::ofstream(out + "/map.checkpoint") << "drft-map-checkpoint v1 0123456789abcdef\n";
+    std::ofstream(out + "/map.checkpoint") << checkpoint;
     pre_existing.push_back("map.checkpoint");
   }
 
@@ -132,9 +138,7 @@ TEST_P(BadInput, ExitsTwoNamesPathAndRuleWritesNothing) {
   for (const auto& f : files_under(work)) {  // nothing written next to the logs either (no core, no stray output)
     EXPECT_TRUE(f == "stdout.log" || f == "stderr.log" || f.rfind("out/", 0) == 0) << f;
   }
-  if (!pre_existing.empty()) {
-    EXPECT_EQ(test::slurp(out + "/map.checkpoint"), "drft-map-checkpoint v1 0123456789abcdef\n");
-  }
+  if (!checkpoint.empty()) EXPECT_EQ(test::slurp(out + "/map.checkpoint"), checkpoint);
 }
 
 std::string case_name(const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; }

@@ -98,11 +98,17 @@ MapDebugOptions read_map_debug(ConfigReader& r) {
 void check_cell_limit(const MapAxes& axes, bool force) {
   const double cells = static_cast<double>(axes.froude.count) * static_cast<double>(axes.angle_deg.count) *
                        static_cast<double>(axes.gravities_mps2.size());
-  if (cells <= kMaxCellsWithoutForce || force) return;
+  if (cells <= kMaxCellsWithoutForce || (force && cells <= kMaxCells)) return;
   std::ostringstream msg;
   msg << "map.angle_deg.count x map." << (axes.speed_reference_gravity_mps2 > 0 ? "speed_mps" : "froude")
       << ".count x gravity = " << axes.angle_deg.count << " x " << axes.froude.count << " x "
-      << axes.gravities_mps2.size() << " = " << cells << " cells: more than 1e7 cells needs --force";
+      << axes.gravities_mps2.size() << " = " << cells << " cells: ";
+  if (cells <= kMaxCells) {
+    msg << "more than 1e7 cells needs --force";
+  } else {
+    msg << "at most 1e9 cells, even with --force (one map.csv row, one checkpoint line and one outcome per cell "
+           "in memory: 1e9 cells are already about 200 GB of files)";
+  }
   throw ConfigError("map", msg.str());
 }
 

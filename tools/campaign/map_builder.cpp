@@ -75,12 +75,28 @@ void build_full(const MapGrid& grid, const MapBuildOptions& opt, CaseRunner& run
   result.levels = 1;
 }
 
+// A cell refinement did not solve: inferred from equal corners, or unresolved when refinement
+// never reached it (it stopped advancing).
+MapRow unsolved_row(CellCode code, bool stalled) {
+  if (code != CellCode::Unknown) return inferred_row(outcome_of(code));
+  MapRow row;
+  row.outcome = Outcome::Unresolved;
+  row.status = RowStatus::Unresolved;
+  row.reason = stalled ? "refinement: the cell queue stopped advancing" : "refinement: cell never reached";
+  return row;
+}
+
 void build_adaptive(const MapGrid& grid, const MapBuildOptions& opt, CaseRunner& runner, const MapSinks& sinks,
                     MapResult& result) {
   detail::Refinement refine(grid, opt.refine.coarse_step);
   RowStore solved;
   std::vector<CellIndex> need = refine.initial_points();
+  bool stalled = false;
   while (!need.empty()) {
+    if (!detail::queue_advances(need, solved)) {  // a level asking again for solved cells would never end
+      stalled = true;
+      break;
+    }
     ++result.levels;
     const std::vector<MapRow> rows =
         solve_cells(grid, need, opt, runner, sinks, "level " + std::to_string(result.levels), result);
@@ -92,7 +108,7 @@ void build_adaptive(const MapGrid& grid, const MapBuildOptions& opt, CaseRunner&
   }
   for (CellIndex c = 0; c < grid.size(); ++c) {
     const auto it = solved.find(c);
-    const MapRow row = it != solved.end() ? it->second : inferred_row(outcome_of(refine.code(c)));
+    const MapRow row = it != solved.end() ? it->second : unsolved_row(refine.code(c), stalled);
     tally(result, c, row);
     if (sinks.csv_row) sinks.csv_row(grid.at(c), row);
   }

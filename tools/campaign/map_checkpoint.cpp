@@ -13,7 +13,14 @@
 namespace drft {
 namespace {
 const char* const kMagic = "drft-map-checkpoint v1 ";
+
+// A header shown in a message: printable ASCII only, at most 80 characters.
+std::string json_safe(const std::string& s) {
+  std::string o;
+  for (char c : s.substr(0, 80)) o += (c >= 32 && c < 127) ? c : '?';
+  return s.size() > 80 ? o + "..." : o;
 }
+}  // namespace
 
 std::string map_fingerprint(const std::string& text) {
   std::uint64_t h = 1469598103934665603ULL;
@@ -26,17 +33,15 @@ std::string map_fingerprint(const std::string& text) {
   return buf;
 }
 
-RowStore read_checkpoint(const std::string& path, const std::string& fingerprint, CellIndex grid_size) {
+RowStore parse_checkpoint(const std::string& content, const std::string& origin, const std::string& fingerprint,
+                          CellIndex grid_size) {
   RowStore rows;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return rows;
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::size_t pos = content.find('\n');
   if (pos == std::string::npos) return rows;  // not even a complete header: start afresh
   const std::string header = content.substr(0, pos);
   if (header != kMagic + fingerprint) {
-    throw ConfigError(path, path + ": checkpoint belongs to another map configuration (" + header +
-                                "); remove it or run without --resume");
+    throw ConfigError(origin, origin + ": checkpoint belongs to another map configuration (" + json_safe(header) +
+                                  "); remove it or run without --resume");
   }
   ++pos;
   while (pos < content.size()) {
@@ -50,6 +55,31 @@ RowStore read_checkpoint(const std::string& path, const std::string& fingerprint
     pos = end + 1;
   }
   return rows;
+}
+
+double checkpoint_size_limit(CellIndex grid_size) {
+  return static_cast<double>(grid_size) * static_cast<double>(kMaxCheckpointLineBytes) + 4096.0;
+}
+
+void check_checkpoint_size(const std::string& path, double bytes, CellIndex grid_size) {
+  const double limit = checkpoint_size_limit(grid_size);
+  if (bytes <= limit) return;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, ": checkpoint is %.3g bytes, more than a map of %llu cases can write (at most %.3g "
+                "bytes, %zu per case); remove it or run without --resume", bytes,
+                static_cast<unsigned long long>(grid_size), limit, kMaxCheckpointLineBytes);
+  throw ConfigError(path, path + buf);
+}
+
+RowStore read_checkpoint(const std::string& path, const std::string& fingerprint, CellIndex grid_size) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (ec) return {};  // missing: start afresh
+  check_checkpoint_size(path, static_cast<double>(bytes), grid_size);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_checkpoint(content, path, fingerprint, grid_size);
 }
 
 CheckpointWriter::CheckpointWriter(std::string path, const std::string& fingerprint, const RowStore* keep)

@@ -17,6 +17,13 @@ bool is_physical(CellCode c) {
 }
 }  // namespace
 
+bool queue_advances(const std::vector<CellIndex>& need, const RowStore& solved) {
+  for (CellIndex c : need) {
+    if (solved.count(c) != 0) return false;
+  }
+  return true;
+}
+
 Refinement::Refinement(const MapGrid& grid, long coarse_step)
     : grid_(grid),
       codes_(static_cast<std::size_t>(grid.size()), CellCode::Unknown),

@@ -6,9 +6,13 @@
 #include <vector>
 
 #include "drft/campaign/map_grid.hpp"
+#include "drft/campaign/map_builder.hpp"
 #include "drft/campaign/map_row.hpp"
 
 namespace drft::detail {
+
+// False when a refinement level asks for a cell already solved: the queue no longer advances.
+bool queue_advances(const std::vector<CellIndex>& need, const RowStore& solved);
 
 class Refinement {
  public:

@@ -39,6 +39,8 @@ MapDebugOptions read_map_debug(ConfigReader& debug);
 
 // Cells (angles x Fr x gravities) above this need --force.
 inline constexpr double kMaxCellsWithoutForce = 1e7;
+// Cells above this are refused even with --force (files and memory grow with the cell count).
+inline constexpr double kMaxCells = 1e9;
 void check_cell_limit(const MapAxes& axes, bool force);
 
 MapGrid map_grid(const MapAxes& axes);

@@ -14,9 +14,19 @@ namespace drft {
 // 16 hex digits (FNV-1a 64) of the text.
 std::string map_fingerprint(const std::string& resolved_config_text);
 
+// The longest line a case can write (a row with its reason and exit state is a few hundred
+// bytes); a checkpoint larger than grid_size lines of this is not one this map wrote.
+inline constexpr std::size_t kMaxCheckpointLineBytes = 4096;
+
 // Rows of a checkpoint file. Missing file: empty. Truncated or malformed lines are
-// skipped. Throws ConfigError when the file belongs to another configuration.
+// skipped. Throws ConfigError when the file belongs to another configuration or is larger
+// than the map could have written (check_checkpoint_size).
 RowStore read_checkpoint(const std::string& path, const std::string& fingerprint, CellIndex grid_size);
+// The same from the file's content; `origin` names it in messages.
+RowStore parse_checkpoint(const std::string& content, const std::string& origin, const std::string& fingerprint,
+                          CellIndex grid_size);
+// ConfigError when `bytes` exceeds grid_size x kMaxCheckpointLineBytes (+ the header).
+void check_checkpoint_size(const std::string& path, double bytes, CellIndex grid_size);
 
 class CheckpointWriter {
  public:

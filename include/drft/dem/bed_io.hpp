@@ -29,7 +29,7 @@ void save_bed(const Bed& bed, const std::string& path);  // atomic write
 Bed load_bed(const std::string& path);                     // throws ConfigError naming the file and line
 
 enum class ImportFormat { Auto, LammpsDump, LammpsData, Table };
-ImportFormat parse_import_format(const std::string& s);  // "auto" | "lammps_dump" | "lammps_data" | "table"
+ImportFormat parse_import_format(const std::string& s);  // "auto" | "lammps_dump" | "lammps_data" | "table"; ConfigError otherwise
 
 struct ImportOptions {
   ImportFormat format = ImportFormat::Auto;

@@ -14,6 +14,7 @@
 #include "drft/dem/contact_law.hpp"
 #include "drft/dem/impact.hpp"
 #include "drft/dem/intrusion.hpp"
+#include "drft/dem/work_bounds.hpp"
 
 namespace drft::dem {
 
@@ -23,6 +24,7 @@ struct OutputSpec {
   int sample_every_steps = 10;
   double frame_every_s = 0.0;   // 0: no frames
   FrameFormat frames = FrameFormat::Both;
+  DemLimits limits;             // time.max_steps, output.max_rows, output.max_frames
 };
 
 struct RelaxSpec {

@@ -22,7 +22,7 @@ namespace drft::dem {
 
 enum class MassModel { Slab, Disc, Sphere };
 std::string to_string(MassModel m);                // "slab" | "disc" | "sphere"
-MassModel parse_mass_model(const std::string& s);  // the same names (caller validates)
+MassModel parse_mass_model(const std::string& s);  // the same names; ConfigError for any other
 
 // Mass of one grain [kg]: rho pi r^2 t (slab), rho pi r^2 (1 m) (disc), rho 4/3 pi r^3 (sphere).
 // `thickness_m` is used by the slab model only.

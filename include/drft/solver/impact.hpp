@@ -48,7 +48,12 @@ struct LaunchSpec {
 struct OutputOptions {
   bool trajectory = true;            // record samples
   double sample_every_scaled = 0.01; // sample spacing / sqrt(R/g), > 0
+  double max_rows = 1e7;             // most trajectory rows t_max / sample_every may ask for
 };
+
+// The fixed_rk4 clock bound: t_max_scaled / dt_scaled at most this, so that t + dt > t at every
+// t <= t_max with room to spare (docs/errors.md, "Bounds on derived work").
+inline constexpr double kMaxFixedSteps = 1e12;
 
 // Everything one impact needs. The solver works in scaled units; gravity and the
 // projectile radius only convert inputs and outputs.
@@ -112,6 +117,10 @@ class ImpactSolver {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// True when an unresolved result is a failure of the run itself (solver failure, a clock or a
+// sampling loop that stopped advancing), not a physical end such as t_max: exit status 3.
+bool is_run_failure(const ImpactResult& r);
 
 // Convenience: one impact.
 ImpactResult run_impact(const ImpactSpec& spec);

@@ -19,6 +19,9 @@ OutputOptions read_output_options(ConfigReader& r);
 // launch { froude | speed_mps, angle_deg, height_over_radius, spin_radps }; speeds need g and R.
 LaunchSpec read_launch(ConfigReader& r, double gravity_mps2, double radius_m);
 
+// output.max_rows against t_max_scaled / sample_every_scaled (ConfigError, exit 2).
+void check_trajectory_rows(const ImpactSpec& spec);
+
 // The whole `drft run` config. `config_dir` resolves a relative medium path.
 ImpactSpec read_impact_config(const nlohmann::json& root, const std::string& config_dir);
 

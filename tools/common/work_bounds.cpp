@@ -1,0 +1,29 @@
+#include "drft/common/work_bounds.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "drft/common/error.hpp"
+
+namespace drft {
+
+namespace {
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+}  // namespace
+
+std::string bound_message(const DerivedCount& d) {
+  std::string m = d.key + " = " + g(d.value) + ": " + g(d.count) + " " + d.what + "; at most " + g(d.limit);
+  if (!d.remedy.empty()) m += " (" + d.remedy + ")";
+  return m;
+}
+
+void check_bound(const DerivedCount& d) {
+  if (std::isfinite(d.count) && d.count <= d.limit) return;
+  throw ConfigError(d.key, bound_message(d));
+}
+
+}  // namespace drft
