@@ -130,6 +130,12 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
     done = true;
   };
 
+  // The row bound of the config reader (check_trajectory_rows), kept for specs built in code: a sample
+  // spacing far below the integrator's resolution gives spurious events, not a trajectory.
+  if (spec.output.trajectory && !(std::floor(t_max / spec.output.sample_every_scaled) + 1.0 <= spec.output.max_rows)) {
+    stop_unresolved(kRowsReason, "sampling");
+  }
+
   while (!done) {
     // ---- exact free flight to the surface -------------------------------
     const double tf = detail::time_to_surface(s);

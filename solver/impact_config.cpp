@@ -51,7 +51,7 @@ SolverOptions read_solver_options(ConfigReader& r) {
   s.initial_step_scaled = r.number("initial_step_scaled", s.initial_step_scaled, Range::open_closed(0.0, 1.0));
   if (s.method == SolverMethod::FixedRk4) {
     check_bound({r.path_of("dt_scaled"), s.dt_scaled, s.t_max_scaled / s.dt_scaled,
-                 "fixed steps over t_max_scaled " + json_brief(Json(s.t_max_scaled)), kMaxFixedSteps,
+                 "fixed steps over t_max_scaled " + short_number(s.t_max_scaled), kMaxFixedSteps,
                  "the clock would stop advancing; raise solver.dt_scaled"});
   }
   if (auto integ = r.optional_object("integration")) {
@@ -105,7 +105,7 @@ void check_trajectory_rows(const ImpactSpec& spec) {
   if (!spec.output.trajectory) return;
   const double t_max = spec.solver.t_max_scaled, every = spec.output.sample_every_scaled;
   check_bound({"output.sample_every_scaled", every, std::floor(t_max / every) + 1.0,
-               "trajectory rows over t_max_scaled " + json_brief(Json(t_max)), spec.output.max_rows,
+               "trajectory rows over t_max_scaled " + short_number(t_max), spec.output.max_rows,
                "raise output.max_rows or sample less often"});
 }
 

@@ -24,7 +24,7 @@ MapRow row_from_result(const ImpactResult& r) {
   if (r.outcome != Outcome::Unresolved) {
     row.status = RowStatus::Ok;
   } else {
-    row.status = r.reason.rfind("solver failure", 0) == 0 ? RowStatus::Failed : RowStatus::Unresolved;
+    row.status = is_run_failure(r) ? RowStatus::Failed : RowStatus::Unresolved;
     row.reason = r.reason;
   }
   return row;

@@ -77,7 +77,7 @@ void print_summary(const MapSpec& spec, const MapGrid& grid, const MapResult& r,
   std::printf(") in %.2f s\n", r.wall_seconds);
   for (std::size_t g = 0; g < stats.gravities.size(); ++g) {
     const GravityStats& s = stats.gravities[g];
-    std::printf("  %-28s ricochet %5.1f %%  roll-out %5.1f %%  full-stop %5.1f %%  roll-out/ricochet %.3f\n",
+    std::printf("  %-28s ricochet %5.1f %%  roll_out %5.1f %%  full_stop %5.1f %%  roll_out/ricochet %.3f\n",
                 panel_title(spec, g).c_str(), 100 * s.fractions[0], 100 * s.fractions[1], 100 * s.fractions[2],
                 s.roll_out_to_ricochet);
   }

@@ -131,8 +131,8 @@ void draw_panel(cairo_t* cr, const PlotRect& p, const MapPicture& pic, std::size
 }
 
 void draw_legend(cairo_t* cr, const PictureLayout& layout, bool with_mixed) {
-  std::vector<std::pair<CellCode, const char*>> items = {{CellCode::FullStop, "full-stop"},
-                                                         {CellCode::RollOut, "roll-out"},
+  std::vector<std::pair<CellCode, const char*>> items = {{CellCode::FullStop, "full_stop"},
+                                                         {CellCode::RollOut, "roll_out"},
                                                          {CellCode::Ricochet, "ricochet"},
                                                          {CellCode::Failed, "unresolved / failed"}};
   if (with_mixed) items.push_back({CellCode::Mixed, "mixed (repeats disagree)"});

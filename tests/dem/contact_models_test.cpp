@@ -127,7 +127,9 @@ TEST(DemBounds, StepsRowsAndFramesAreBoundedWithTheirKeys) {
             "time.dt_s = 1e-06: 2.7e+06 steps over outcome.t_max_scaled 100 (2.7 s); at most 1e+06 (raise "
             "time.max_steps, take a larger time.dt_s or a shorter run)");
   w.sample_every_steps = 1;
-  EXPECT_NE(work_error(w).find("output.sample_every_steps = 1: 2.7e+06 trajectory rows"), std::string::npos);
+  DemLimits rows;
+  rows.max_rows = 1e6;
+  EXPECT_NE(work_error(w, rows).find("output.sample_every_steps = 1: 2.7e+06 trajectory rows"), std::string::npos);
   w.sample_every_steps = 10;
   w.frame_every_s = 1e-7;
   EXPECT_NE(work_error(w).find("output.frame_every_s = 1e-07: 2.7e+07 frames"), std::string::npos);

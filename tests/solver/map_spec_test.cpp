@@ -95,11 +95,19 @@ TEST(MapSpec, BadSpecsNameThePath) {
 TEST(MapSpec, HugeGridsNeedForce) {
   Json c = base_config();
   c["map"]["froude"]["count"] = 1000000;
-  c["map"]["angle_deg"]["count"] = 1000;
+  c["map"]["angle_deg"]["count"] = 100;
   const std::string e = error_of(c);
   EXPECT_NE(e.find("map.angle_deg.count x map.froude.count x gravity"), std::string::npos) << e;
   EXPECT_NE(e.find("--force"), std::string::npos) << e;
   EXPECT_EQ(error_of(c, true), "");
+}
+
+TEST(MapSpec, GridsAboveTheHardLimitAreRefusedEvenWithForce) {
+  Json c = base_config();
+  c["map"]["froude"]["count"] = 1000000;
+  c["map"]["angle_deg"]["count"] = 1000;
+  const std::string e = error_of(c, true);
+  EXPECT_NE(e.find("cells: at most 1e9 cells, even with --force"), std::string::npos) << e;
 }
 
 TEST(MapSpec, AxisValuesAreEvenAndHitTheEnds) {

@@ -70,15 +70,16 @@ TEST(RunBounds, FixedStepBelowTheClockResolutionIsRefused) {
 ImpactSpec base_spec() { return read_impact_config(paper_example(), kConfigs); }
 
 TEST(LoopProgress, SamplingThatCannotKeepUpIsUnresolvedNotARicochet) {
-  // Past the config reader (library use): the run must stop with a reason, not classify.
+  // Past the config reader (library use): the run must stop with a reason, not classify (with a
+  // spacing of 1e-300 CVODE reported a surface exit at t = 1e-300: a "ricochet" of depth 0).
   ImpactSpec spec = base_spec();
   spec.output.sample_every_scaled = 1e-300;
-  spec.output.max_rows = 1000;
   const ImpactResult r = run_impact(spec);
   EXPECT_EQ(r.outcome, Outcome::Unresolved);
   EXPECT_EQ(r.reason.rfind("sampling", 0), 0u) << r.reason;
   EXPECT_TRUE(is_run_failure(r));
   EXPECT_LE(r.trajectory.size(), 3000u);
+
 }
 
 TEST(LoopProgress, PhysicalLimitsAreNotRunFailures) {

@@ -138,7 +138,9 @@ TEST_P(BadInput, ExitsTwoNamesPathAndRuleWritesNothing) {
   for (const auto& f : files_under(work)) {  // nothing written next to the logs either (no core, no stray output)
     EXPECT_TRUE(f == "stdout.log" || f == "stderr.log" || f.rfind("out/", 0) == 0) << f;
   }
-  if (!checkpoint.empty()) EXPECT_EQ(test::slurp(out + "/map.checkpoint"), checkpoint);
+  if (!checkpoint.empty()) {
+    EXPECT_EQ(test::slurp(out + "/map.checkpoint"), checkpoint);
+  }
 }
 
 std::string case_name(const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; }

@@ -78,7 +78,7 @@ TEST(MapCli, BadSpecsExitWithStatusTwoNamingThePath) {
   const std::vector<Case> cases = {
       {"map.froude.count=0", "map.froude.count = 0"},
       {"map.angle_deg.min=75", "map.angle_deg.max = 70: must be >= min"},
-      {"map.froude.count=1000000 --set map.angle_deg.count=1000", "more than 1e7 cells needs --force"},
+      {"map.froude.count=1000000 --set map.angle_deg.count=100", "more than 1e7 cells needs --force"},
       {"map.refine.mode=coarse", "map.refine.mode = \"coarse\""},
       {"gravity=[]", "gravity = []"},
   };

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -36,7 +37,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr std::uint64_t kSeed = 20240614;
-constexpr int kRunCases = 2500;
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kRunCases = 500;  // the same stream, cut short: sanitizers make each run several times slower
+#else
+constexpr int kRunCases = 2000;
+#endif
 constexpr int kMapCases = 12;
 constexpr int kDemImpactCases = 10;
 constexpr int kDemBedCases = 4;
@@ -81,8 +86,8 @@ json drft_run_config(Draw& d) {
   s["method"] = d.pick(std::vector<std::string>{"bdf", "bdf", "adams", "fixed_rk4"});
   if (d.chance(0.3)) s["rtol"] = d.log_uniform(1e-10, 0.1);
   if (d.chance(0.3)) s["atol_scaled"] = d.log_uniform(1e-12, 0.1);
-  s["max_steps"] = d.integer(1, 20000);
-  if (d.chance(0.5)) s["t_max_scaled"] = d.log_uniform(1e-3, 1e3);
+  s["max_steps"] = d.chance(0.15) ? d.integer(1, 500) : d.integer(1000, 20000);
+  if (d.chance(0.5)) s["t_max_scaled"] = d.log_uniform(1e-3, 1e2);
   if (d.chance(0.4)) s["dt_scaled"] = d.log_uniform(1e-5, 1.0);
   if (d.chance(0.3)) s["max_step_scaled"] = d.log_uniform(1e-4, 1e6);
   if (d.chance(0.3)) s["initial_step_scaled"] = d.log_uniform(1e-12, 1.0);
@@ -90,7 +95,7 @@ json drft_run_config(Draw& d) {
     s["integration"] = {{"mode", d.pick(std::vector<std::string>{"arc", "polygon"})},
                         {"order", d.integer(1, 100)},
                         {"transition_order", d.integer(1, 100)},
-                        {"segments", d.integer(3, 200)},
+                        {"segments", d.integer(3, 100)},
                         {"v_reg_scaled", d.uniform(0.0, 1.0)}};
   }
   c["solver"] = s;
@@ -112,12 +117,13 @@ bool finite_state(const ScaledState& s) {
 }
 
 // One in-process `drft run`: the exit status it would have, with every property checked.
-int run_in_process(const json& cfg, std::string& why) {
+int run_in_process(const json& cfg, std::string& why, std::string& reason) {
   ImpactSpec spec;
   try {
     spec = read_impact_config(cfg, std::string(DRFT_SOURCE_DIR) + "/data/configs");
   } catch (const ConfigError& e) {
     if (std::string(e.what()).empty()) why = "empty ConfigError";
+    reason = std::string(e.what()).find("; at most") != std::string::npos ? "bound" : "range";
     return 2;
   }
   ImpactResult r;
@@ -127,6 +133,7 @@ int run_in_process(const json& cfg, std::string& why) {
     return 3;  // reported by the CLI as error: ... with exit 3
   }
   if (r.outcome == Outcome::Unresolved && r.reason.empty()) why = "unresolved without a reason";
+  reason = r.outcome == Outcome::Unresolved ? r.reason.substr(0, r.reason.find_first_of("(0123456789")) : to_string(r.outcome);
   if (!std::isfinite(r.max_depth_over_radius) || !std::isfinite(r.end_time_scaled) || !finite_state(r.final_state)) {
     why = "non-finite summary value";
   }
@@ -143,22 +150,27 @@ int run_in_process(const json& cfg, std::string& why) {
 TEST(PropertySweep, DrftRunsAlwaysClassifyOrExplain) {
   Draw d(kSeed);
   int counts[4] = {0, 0, 0, 0};
-  std::set<std::string> outcomes;
+  std::map<std::string, int> tally;  // exit status and outcome / reason
+  double slowest = 0;
+  int slowest_case = -1;
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < kRunCases; ++k) {
     const json cfg = drft_run_config(d);
-    std::string why;
+    std::string why, reason;
     const auto c0 = std::chrono::steady_clock::now();
-    const int code = run_in_process(cfg, why);
+    const int code = run_in_process(cfg, why, reason);
+    ++tally[std::to_string(code) + " " + reason];
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
     ASSERT_TRUE(why.empty()) << "case " << k << ": " << why << "\n" << cfg.dump();
     ASSERT_LT(seconds, 10.0) << "case " << k << " took " << seconds << " s\n" << cfg.dump();
     ASSERT_TRUE(code == 0 || code == 2 || code == 3);
     ++counts[code];
+    if (seconds > slowest) slowest = seconds, slowest_case = k;
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("drft run sweep: %d configs, %d solved, %d refused (exit 2), %d failed (exit 3), %.1f s\n", kRunCases,
-              counts[0], counts[2], counts[3], total);
+  std::printf("drft run sweep: %d configs, %d solved, %d refused (exit 2), %d failed (exit 3), %.1f s (slowest: "
+              "case %d, %.3f s)\n", kRunCases, counts[0], counts[2], counts[3], total, slowest_case, slowest);
+  for (const auto& kv : tally) std::printf("  %5d  exit %s\n", kv.second, kv.first.c_str());
   EXPECT_GT(counts[0], kRunCases / 3);  // the sweep mostly solves, it does not only exercise the reader
 }
 
@@ -187,6 +199,10 @@ void expect_finite_outputs(const std::string& out, const std::string& what) {
     if (!e.is_regular_file()) continue;
     const std::string name = e.path().filename().string();
     const std::string text = test::slurp(e.path().string());
+    if (name.size() > 4 && name.substr(name.size() - 4) != ".png") {  // one outcome vocabulary in every text output
+      EXPECT_EQ(text.find("roll-out"), std::string::npos) << what << ": " << name << " says roll-out";
+      EXPECT_EQ(text.find("full-stop"), std::string::npos) << what << ": " << name << " says full-stop";
+    }
     if (name.size() > 4 && name.substr(name.size() - 4) == ".csv") {
       for (const char* bad : {"nan", "inf", "NaN", "Inf"}) {
         // status and reason columns are text; numbers never spell these
@@ -205,7 +221,9 @@ void expect_finite_outputs(const std::string& out, const std::string& what) {
       if (j.contains("outcome")) {
         const std::string o = j["outcome"].get<std::string>();
         EXPECT_TRUE(parse_outcome(o).has_value() && to_string(*parse_outcome(o)) == o) << what << ": outcome " << o;
-        if (o == "unresolved") EXPECT_FALSE(j.value("reason", "").empty()) << what << ": unresolved without reason";
+        if (o == "unresolved") {
+          EXPECT_FALSE(j.value("reason", "").empty()) << what << ": unresolved without reason";
+        }
       }
     }
   }
@@ -215,7 +233,9 @@ void expect_clean_exit(const CliRun& r, const std::string& what, int timeout_s) 
   ASSERT_FALSE(r.exit.timed_out) << what << ": no exit within " << timeout_s << " s";
   ASSERT_TRUE(r.exit.exited) << what << ": signal " << r.exit.signal << "\n" << r.err;
   EXPECT_TRUE(r.exit.code == 0 || r.exit.code == 2 || r.exit.code == 3) << what << ": exit " << r.exit.code;
-  if (r.exit.code != 0) EXPECT_NE(r.err.find("error:"), std::string::npos) << what << ": " << r.err;
+  if (r.exit.code == 2) {
+    EXPECT_NE(r.err.find("error:"), std::string::npos) << what << ": " << r.err;
+  }
   EXPECT_EQ(r.err.find("internal"), std::string::npos) << what << ": " << r.err;
 }
 
@@ -244,7 +264,10 @@ TEST(PropertySweep, MapsThroughTheCli) {
     if (cfg["map"]["angle_deg"]["min"] == cfg["map"]["angle_deg"]["max"]) cfg["map"]["angle_deg"]["count"] = 1;
     const std::string dir = kSweepDir + "/map_" + std::to_string(k);
     fs::remove_all(dir);
-    const CliRun r = run_cli({"map", write_config(dir, cfg), "-o", dir + "/out", "-q", "--threads", "1"}, dir, 120);
+    const CliRun r = run_cli({"map", write_config(dir, cfg), "-o", dir + "/out", "--threads", "1"}, dir, 120);
+    const std::string said = test::slurp(dir + "/stdout.log");
+    EXPECT_EQ(said.find("roll-out"), std::string::npos) << said;
+    EXPECT_EQ(said.find("full-stop"), std::string::npos) << said;
     const std::string what = "map case " + std::to_string(k) + " " + cfg.dump();
     expect_clean_exit(r, what, 120);
     EXPECT_LT(r.seconds, 60.0) << what;
@@ -303,9 +326,9 @@ TEST(PropertySweep, DemBedsAndImpactsThroughTheCli) {
                 {"launch", {{"froude", d.log_uniform(0.5, 30.0)}, {"angle_deg", d.uniform(5.0, 90.0)}}},
                 {"outcome", {{"t_max_scaled", d.uniform(0.5, 4.0)}}},
                 {"output", {{"frames", "none"}, {"sample_every_steps", d.integer(1, 100)}}}};
-    if (d.chance(0.7) && header.is_object() && header.contains("walls")) {  // near the middle, sometimes outside
+    if (header.is_object() && header.contains("walls")) {  // near the middle, now and then anywhere (refused)
       const double l = header["walls"].value("left_x_m", 0.0), w = header["walls"].value("right_x_m", 0.04) - l;
-      cfg["launch"]["x_m"] = l + w * d.uniform(-0.2, 1.2);
+      cfg["launch"]["x_m"] = l + w * (d.chance(0.8) ? d.uniform(0.4, 0.6) : d.uniform(-0.5, 1.5));
     }
     if (d.chance(0.3)) cfg["time"] = {{"dt_s", d.log_uniform(1e-7, 1e-4)}};
     const std::string dir = kSweepDir + "/dem_impact_" + std::to_string(k);

@@ -7,16 +7,14 @@
 
 namespace drft {
 
-namespace {
-std::string g(double v) {
+std::string short_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
 }
-}  // namespace
 
 std::string bound_message(const DerivedCount& d) {
-  std::string m = d.key + " = " + g(d.value) + ": " + g(d.count) + " " + d.what + "; at most " + g(d.limit);
+  std::string m = d.key + " = " + short_number(d.value) + ": " + short_number(d.count) + " " + d.what + "; at most " + short_number(d.limit);
   if (!d.remedy.empty()) m += " (" + d.remedy + ")";
   return m;
 }

@@ -18,6 +18,9 @@ struct DerivedCount {
   std::string remedy;
 };
 
+// A number as bound messages print it (%.3g: 100, 1e+11, 2.5e-06).
+std::string short_number(double v);
+
 // The message "key = value: count what; at most limit (remedy)".
 std::string bound_message(const DerivedCount& d);
 
