@@ -21,7 +21,9 @@ bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == 
 void check_round_trip(drft::CellIndex cell, const drft::MapRow& row) {
   drft::CellIndex cell2 = 0;
   drft::MapRow back;
-  if (!drft::parse_checkpoint_line(drft::checkpoint_line(cell, row), cell2, back)) __builtin_trap();
+  std::string line = drft::checkpoint_line(cell, row);
+  line.pop_back();  // the reader strips the '\n' before parsing a line
+  if (!drft::parse_checkpoint_line(line, cell2, back)) __builtin_trap();
   if (cell2 != cell || back.outcome != row.outcome || back.status != row.status || back.steps != row.steps ||
       !same(back.max_depth_over_radius, row.max_depth_over_radius) || !same(back.end_time_scaled, row.end_time_scaled)) {
     __builtin_trap();

@@ -1,6 +1,7 @@
 #include "drft/common/config_reader.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -75,7 +76,7 @@ std::string json_brief(const Json& value) {
   if (value.is_number_float() && !std::isfinite(value.get<double>())) {
     s = std::isnan(value.get<double>()) ? "nan" : (value.get<double>() > 0 ? "inf" : "-inf");
   } else {
-    s = value.dump();
+    s = value.dump(-1, ' ', false, Json::error_handler_t::replace);  // never throws on bad UTF-8
   }
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
@@ -239,7 +240,61 @@ Json load_json_file(const std::string& file) {
   return parse_json_text(ss.str(), file);
 }
 
+namespace {
+
+// True when `s` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF),
+// which the JSON reader guarantees for file input and the JSON writer requires.
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;             // continuation bytes
+    unsigned lo = 0x80, hi = 0xBF;  // allowed range of the first continuation byte
+    if (c < 0x80) {
+      n = 0;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return false;
+    }
+    if (s.size() - i < n + 1) return false;
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return false;
+    }
+    i += n + 1;
+  }
+  return true;
+}
+
+// Bytes outside printable ASCII as \xNN, for a message about input that is not text.
+std::string escaped(const std::string& s) {
+  std::string o;
+  char buf[8];
+  for (unsigned char c : s) {
+    if (c >= 32 && c < 127) {
+      o += static_cast<char>(c);
+    } else {
+      std::snprintf(buf, sizeof buf, "\\x%02X", c);
+      o += buf;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
 void apply_override(Json& root, const std::string& assignment) {
+  if (!valid_utf8(assignment)) {
+    throw ConfigError("--set", "--set " + escaped(assignment) + ": not valid UTF-8 text");
+  }
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw ConfigError("--set", "--set " + assignment + ": expected KEY=VALUE, e.g. --set launch.angle_deg=30");
