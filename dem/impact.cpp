@@ -82,18 +82,26 @@ bool overlaps_a_grain(const Bed& bed, const DiscBody& d) {
 // is kept exactly: the disc starts earlier on the same free-flight parabola, by the shortest
 // advance (in steps of 1 % of R along the path) at which it touches no grain. Returns the advance [s].
 double clear_the_grains(const Bed& bed, DiscBody& d, double g) {
+  if (!overlaps_a_grain(bed, d)) return 0.0;
   const double speed = std::max(std::hypot(d.vx_mps, d.vz_mps), 1e-9);
   const double step = 0.01 * d.radius_m / speed;
+  // Back along the parabola only up to its apex (z is depth: the disc moves down, vz > 0): before
+  // the apex the free flight came from below, which is no launch.
+  const double apex_tau = g > 0.0 && d.vz_mps > 0.0 ? d.vz_mps / g : 1e300;
   const DiscBody nominal = d;
-  for (int k = 0; k <= 100000 && overlaps_a_grain(bed, d); ++k) {
+  for (int k = 0; k <= 100000; ++k) {
     const double tau = (k + 1) * step;  // back along the parabola: x - vx tau, z - vz tau + g tau^2 / 2
+    if (tau > apex_tau) break;
     d.x_m = nominal.x_m - nominal.vx_mps * tau;
     d.z_m = nominal.z_m - nominal.vz_mps * tau + 0.5 * g * tau * tau;
     d.vz_mps = nominal.vz_mps - g * tau;
     d.phi_rad = nominal.phi_rad - nominal.omega_radps * tau;
     if (!overlaps_a_grain(bed, d)) return tau;
   }
-  return 0.0;
+  throw ConfigError("launch.height_over_radius",
+                    "launch.height_over_radius: the projectile overlaps grains at the launch point and its free-flight path back to the "
+                    "apex never clears them (grains stand above the mean surface by more than the apex height); "
+                    "raise launch.height_over_radius or launch faster");
 }
 
 }  // namespace

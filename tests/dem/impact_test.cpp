@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
 #include "drft/dem/bed.hpp"
 #include "drft/dem/impact.hpp"
@@ -126,6 +127,28 @@ TEST(Impact, LaunchAboveAProtrudingGrainStartsEarlierOnItsParabola) {
   const auto& first = r.trajectory.front();
   EXPECT_GE(std::hypot(g.x_m[top] - first.x_m, g.z_m[top] - first.z_m), g.radius_m[top] + 3 * kD);
   EXPECT_LT(r.launch_advance_s * r.speed_mps, 3 * kD);  // no more than a radius back along the path
+}
+
+// The same launch point, but so slow and flat that the parabola's apex (v^2 sin^2 / 2g, a tiny
+// fraction of a grain) lies below that grain's top: no free flight reaches the launch point from
+// above, so the run is refused (before, the walk-back went past the apex and started the disc
+// below the grain, deep in the bed).
+TEST(Impact, ALaunchNoFreeFlightCanReachIsRefused) {
+  const Particles& g = small_bed().grains;
+  const double lo = 0.3 * small_bed().walls.width_m(), hi = 0.7 * small_bed().walls.width_m();
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g.x_m[i] < lo || g.x_m[i] > hi) continue;
+    if (g.x_m[top] < lo || g.x_m[top] > hi || g.z_m[i] - g.radius_m[i] < g.z_m[top] - g.radius_m[top]) top = i;
+  }
+  ImpactSpec s = spec(0.05, 10);
+  s.launch.x_m = g.x_m[top];
+  try {
+    run_impact(small_bed(), law(), s);
+    FAIL() << "a launch inside the grains was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path(), "launch.height_over_radius");
+  }
 }
 
 TEST(Impact, SameInputsGiveBitIdenticalTrajectories) {
