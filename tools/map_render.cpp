@@ -130,14 +130,38 @@ void draw_panel(cairo_t* cr, const PlotRect& p, const MapPicture& pic, std::size
   if (g < pic.panel_titles.size()) text(cr, pic.panel_titles[g], p.x + p.w / 2, p.y - 12, 16, 0.5, 0.0);
 }
 
-void draw_legend(cairo_t* cr, const PictureLayout& layout, bool with_mixed) {
+constexpr double kHeadingSize = 17, kLegendSize = 14;
+constexpr double kSwatch = 18, kSwatchGap = 8, kLegendGap = 26;
+
+std::vector<std::pair<CellCode, const char*>> legend_items(bool with_mixed) {
   std::vector<std::pair<CellCode, const char*>> items = {{CellCode::FullStop, "full-stop"},
                                                          {CellCode::RollOut, "roll-out"},
                                                          {CellCode::Ricochet, "ricochet"},
                                                          {CellCode::Failed, "unresolved / failed"}};
   if (with_mixed) items.push_back({CellCode::Mixed, "mixed (repeats disagree)"});
-  double x = kLeft;
+  return items;
+}
+
+double text_width(cairo_t* cr, const std::string& s, double size) {
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return std::max(e.x_advance, e.x_bearing + e.width);
+}
+
+double legend_item_width(cairo_t* cr, const char* label) {
+  return kSwatch + kSwatchGap + text_width(cr, label, kLegendSize) + kLegendGap;
+}
+
+bool has_mixed(const MapPicture& pic) {
+  return std::find(pic.codes->begin(), pic.codes->end(), CellCode::Mixed) != pic.codes->end();
+}
+
+void draw_legend(cairo_t* cr, const PictureLayout& layout, bool with_mixed) {
+  const auto items = legend_items(with_mixed);
+  double x = layout.panels.front().x;
   const double y = layout.height - 34;
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   for (const auto& it : items) {
     double r, g, b;
     outcome_colour(it.first, r, g, b);
@@ -147,8 +171,8 @@ void draw_legend(cairo_t* cr, const PictureLayout& layout, bool with_mixed) {
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, 1);
     cairo_stroke(cr);
-    text(cr, it.second, x + 26, y + 9, 14, 0.0, 0.5);
-    x += 60 + 9.0 * static_cast<double>(std::string(it.second).size());
+    text(cr, it.second, x + kSwatch + kSwatchGap, y + 9, kLegendSize, 0.0, 0.5);
+    x += legend_item_width(cr, it.second);
   }
 }
 
@@ -157,10 +181,9 @@ void draw(cairo_t* cr, const MapPicture& pic, const PictureLayout& layout) {
   cairo_paint(cr);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, pic.heading, layout.width / 2.0, 22, 17, 0.5, 0.5);
+  text(cr, pic.heading, layout.width / 2.0, 22, kHeadingSize, 0.5, 0.5);
   for (std::size_t g = 0; g < layout.panels.size(); ++g) draw_panel(cr, layout.panels[g], pic, g);
-  const bool mixed = std::find(pic.codes->begin(), pic.codes->end(), CellCode::Mixed) != pic.codes->end();
-  draw_legend(cr, layout, mixed);
+  draw_legend(cr, layout, has_mixed(pic));
 }
 
 cairo_status_t write_to_stream(void* closure, const unsigned char* data, unsigned int length) {
@@ -175,15 +198,35 @@ void check(cairo_status_t s, const std::string& path) {
 
 }  // namespace
 
-PictureLayout picture_layout(std::size_t panels) {
+PictureLayout picture_layout(std::size_t panels, double min_width) {
   PictureLayout l;
   const std::size_t n = std::max<std::size_t>(1, panels);
-  l.width = static_cast<int>(static_cast<double>(n) * (kLeft + kPanelW + kRight));
+  const double panels_width = static_cast<double>(n) * (kLeft + kPanelW + kRight);
+  l.width = static_cast<int>(std::ceil(std::max(panels_width, min_width)));
   l.height = static_cast<int>(kTop + kPanelH + kBottom);
+  const double x0 = std::floor(0.5 * (l.width - panels_width));  // panels centred in a wider picture
   for (std::size_t k = 0; k < n; ++k) {
-    l.panels.push_back({static_cast<double>(k) * (kLeft + kPanelW + kRight) + kLeft, kTop, kPanelW, kPanelH});
+    l.panels.push_back({x0 + static_cast<double>(k) * (kLeft + kPanelW + kRight) + kLeft, kTop, kPanelW, kPanelH});
   }
   return l;
+}
+
+double picture_min_width(const MapPicture& picture) {
+  // Measured with the fonts the picture is drawn with, on a scratch surface.
+  Surface scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
+  Context cr(cairo_create(scratch.get()));
+  cairo_select_font_face(cr.get(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const double heading = text_width(cr.get(), picture.heading, kHeadingSize) + 2 * kRight;
+  double legend = 0;
+  for (const auto& it : legend_items(has_mixed(picture))) legend += legend_item_width(cr.get(), it.second);
+  legend += kLeft + kRight - kLegendGap;
+  double titles = 0;
+  for (const auto& t : picture.panel_titles) titles = std::max(titles, text_width(cr.get(), t, 16) + kLeft + kRight);
+  return std::max({heading, legend, titles});
+}
+
+PictureLayout picture_layout(const MapPicture& picture) {
+  return picture_layout(picture.grid->n_gravity(), picture_min_width(picture));
 }
 
 void cell_centre(const PictureLayout& layout, const MapGrid& grid, std::size_t g, std::size_t angle,
@@ -207,7 +250,7 @@ void outcome_colour(CellCode c, double& r, double& g, double& b) {
 }
 
 void write_map_png(const std::string& path, const MapPicture& picture) {
-  const PictureLayout layout = picture_layout(picture.grid->n_gravity());
+  const PictureLayout layout = picture_layout(picture);
   Surface s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, layout.width, layout.height));
   check(cairo_surface_status(s.get()), path);
   {
@@ -221,7 +264,7 @@ void write_map_png(const std::string& path, const MapPicture& picture) {
 }
 
 void write_map_svg(const std::string& path, const MapPicture& picture) {
-  const PictureLayout layout = picture_layout(picture.grid->n_gravity());
+  const PictureLayout layout = picture_layout(picture);
   AtomicFile f(path);
   {
     Surface s(cairo_svg_surface_create_for_stream(write_to_stream, &f.stream(), layout.width, layout.height));

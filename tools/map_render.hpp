@@ -27,7 +27,12 @@ struct PictureLayout {
   std::vector<PlotRect> panels;
 };
 
-PictureLayout picture_layout(std::size_t panels);
+// Panels side by side, centred in a picture at least `min_width` wide [px].
+PictureLayout picture_layout(std::size_t panels, double min_width = 0);
+// The width the heading, the panel titles and the legend need, measured with the picture's fonts [px].
+double picture_min_width(const MapPicture& picture);
+// The layout of a picture: wide enough for its measured text, for any panel count.
+PictureLayout picture_layout(const MapPicture& picture);
 // Pixel (x, y) at the centre of a cell's rectangle.
 void cell_centre(const PictureLayout& layout, const MapGrid& grid, std::size_t g, std::size_t angle,
                  std::size_t froude, double& x, double& y);
