@@ -1,8 +1,17 @@
 # The single user-facing executable: build/drft with subcommands.
 file(GLOB DRFT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM DRFT_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/drft.cpp)
-add_library(drft_tools STATIC ${DRFT_TOOL_SOURCES})
-target_include_directories(drft_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The map explorer page (tools/page/) embedded as string constants at build time.
+set(DRFT_PAGE_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/generated/map_page_assets.hpp)
+file(GLOB DRFT_PAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/page/map_page.*)
+add_custom_command(
+  OUTPUT ${DRFT_PAGE_ASSETS}
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/page -DOUT=${DRFT_PAGE_ASSETS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/page/embed.cmake
+  DEPENDS ${DRFT_PAGE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/page/embed.cmake
+  COMMENT "Embedding the map explorer page")
+add_library(drft_tools STATIC ${DRFT_TOOL_SOURCES} ${DRFT_PAGE_ASSETS})
+target_include_directories(drft_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(drft_tools PUBLIC drft_solver drft_dem drft_campaign CLI11::CLI11 PkgConfig::CAIRO)
 if(DRFT_WITH_MPI)
   target_link_libraries(drft_tools PUBLIC MPI::MPI_CXX)

@@ -18,6 +18,7 @@
 #include "drft/common/units.hpp"
 #include "drft/dem/dem_map.hpp"
 #include "map_mpi.hpp"
+#include "map_page.hpp"
 #include "map_render.hpp"
 #include "trajectory_plot.hpp"
 
@@ -33,6 +34,7 @@ struct DemMapOptions {
   bool resume = false;
   bool force = false;
   bool pictures = true;
+  bool html = true;
 };
 
 std::string out_path(const DemMapOptions& o, const std::string& name) {
@@ -255,6 +257,7 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
   if (o.pictures) write_pictures(o, spec, cases, out.rows, summary);
   // map.checkpoint stays: it is the record of every case, and `--resume` on a finished directory
   // rebuilds all outputs from it without running a case (cases take minutes each).
+  if (o.html) write_map_page({o.job.out_dir}, out_path(o, "map.html"));
   remove_rank_checkpoints(o);
   if (!o.job.quiet) print_summary(o, spec, result, summary);
   return kExitOk;
@@ -279,6 +282,7 @@ void add_dem_map_command(CLI::App& dem, int& exit_code) {
   cmd->add_flag("--resume", opts->resume, "Continue from DIR/map.checkpoint left by an interrupted run");
   cmd->add_flag("--force", opts->force, "Allow maps of more than 1e7 cells");
   cmd->add_flag("!--no-pictures", opts->pictures, "Skip map.png, map.svg and collapse.png");
+  cmd->add_flag("!--no-html", opts->html, "Skip the explorer page map.html");
   cmd->callback([opts, &exit_code]() {
     const InterruptScope on_sigint;
     MpiSession mpi;

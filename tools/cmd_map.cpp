@@ -1,8 +1,10 @@
-// drft map CONFIG.json [-o DIR] [--threads N] [--resume] [--force] [--set KEY=VALUE]...
-// Behaviour maps: map.csv, map.json, map.png, map.svg (docs/maps.md).
+// drft map CONFIG.json [-o DIR] [--threads N] [--resume] [--force] [--no-pictures] [--no-html] [--set KEY=VALUE]...
+// Behaviour maps: map.csv, map.json, map.png, map.svg, map_trajectories.json, map.html (docs/maps.md).
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <memory>
 
 #include "cli_common.hpp"
@@ -13,11 +15,13 @@
 #include "drft/common/progress.hpp"
 #include "drft/campaign/map_builder.hpp"
 #include "drft/campaign/map_checkpoint.hpp"
+#include "drft/campaign/map_paths.hpp"
 #include "drft/solver/map_evaluator.hpp"
 #include "drft/solver/map_output.hpp"
 #include "drft/solver/map_spec.hpp"
 #include "drft/campaign/map_stats.hpp"
 #include "map_mpi.hpp"
+#include "map_page.hpp"
 #include "map_render.hpp"
 
 namespace drft::cli {
@@ -30,6 +34,7 @@ struct MapCliOptions {
   bool resume = false;
   bool force = false;
   bool pictures = true;
+  bool html = true;  // map_trajectories.json and map.html
 };
 
 std::string out_path(const MapCliOptions& o, const char* name) {
@@ -41,7 +46,7 @@ void remove_stale_temporaries(const std::string& dir) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("map.", 0) == 0 && name.find(".tmp-") != std::string::npos) std::filesystem::remove(e.path(), ec);
+    if (name.rfind("map", 0) == 0 && name.find(".tmp-") != std::string::npos) std::filesystem::remove(e.path(), ec);
   }
 }
 
@@ -86,7 +91,8 @@ void print_summary(const MapSpec& spec, const MapGrid& grid, const MapResult& r,
     std::printf("  %llu failed and %llu unresolved cases (status column of map.csv)\n",
                 static_cast<unsigned long long>(r.failed), static_cast<unsigned long long>(r.unresolved));
   }
-  std::printf("  wrote %s/map.csv, map.json%s\n", o.job.out_dir.c_str(), o.pictures ? ", map.png, map.svg" : "");
+  std::printf("  wrote %s/map.csv, map.json%s%s\n", o.job.out_dir.c_str(), o.pictures ? ", map.png, map.svg" : "",
+              o.html ? ", map_trajectories.json, map.html" : "");
 }
 
 // Progress lines: one for a full map, one per refinement level for an adaptive map.
@@ -132,6 +138,35 @@ void write_final_outputs(const MapCliOptions& o, const MapSpec& spec, const MapG
   write_map_svg(out_path(o, "map.svg"), pic);
 }
 
+std::string slurp_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Under MPI every rank collected the paths of its own cases: the other ranks write theirs beside
+// the outputs and rank 0 merges them.
+void gather_paths(const MapCliOptions& o, const MpiSession& mpi, PathStore& paths, const PathPlan& plan) {
+  if (!mpi.active()) return;
+  const auto rank_file = [&](int r) { return out_path(o, ("map_trajectories.rank" + std::to_string(r) + ".json").c_str()); };
+  if (mpi.rank() != 0) write_file_atomic(rank_file(mpi.rank()), paths_to_json(paths, plan, true).dump());
+  mpi.barrier();
+  if (mpi.rank() != 0) return;
+  for (int r = 1; r < mpi.size(); ++r) {
+    PathPlan p;
+    bool exact = true;
+    paths_from_json(nlohmann::json::parse(slurp_file(rank_file(r))), rank_file(r), paths, p, exact);
+    std::filesystem::remove(rank_file(r));
+  }
+}
+
+void write_page(const MapCliOptions& o, const PathStore& paths, const PathPlan& plan) {
+  write_file_atomic(out_path(o, "map_trajectories.json"), paths_to_json(paths, plan, true).dump() + "\n");
+  write_map_page({o.job.out_dir}, out_path(o, "map.html"));
+}
+
 int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   const bool writer = mpi.rank() == 0;
   const nlohmann::json root = load_config(o.job);
@@ -155,7 +190,11 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
     out.checkpoint = std::make_unique<CheckpointWriter>(checkpoint_path, fingerprint, o.resume ? &resumed : nullptr);
     out.csv = std::make_unique<MapCsvWriter>(out_path(o, "map.csv"), spec.base.projectile.radius_m);
   }
-  const EvaluatorFactory factory = with_debug_hooks(impact_evaluator_factory(spec), spec.debug);
+  // Paths of the first gravity serve them all: the solver is Froude-exact.
+  const PathPlan plan = path_plan(grid.n_angle(), grid.n_froude(), 1);
+  PathStore paths;
+  const EvaluatorFactory factory =
+      with_debug_hooks(impact_evaluator_factory(spec, o.html ? &paths : nullptr, plan), spec.debug);
   std::unique_ptr<CaseRunner> runner = make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads), mpi);
 
   MapBuildOptions build;
@@ -163,11 +202,13 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   build.resumed = o.resume ? &resumed : nullptr;
   const MapResult result = build_map(grid, build, *runner, out.sinks());
   if (out.progress.bar) out.progress.bar->finish();
+  if (o.html) gather_paths(o, mpi, paths, plan);
   if (!writer) return kExitOk;
 
   const MapStats stats = compute_map_stats(grid, result.codes);
   out.csv->commit();
   write_final_outputs(o, spec, grid, result, stats, MapRunInfo{threads, static_cast<std::size_t>(mpi.size()), o.resume});
+  if (o.html) write_page(o, paths, plan);
   out.checkpoint->remove();
   if (!o.job.quiet) print_summary(spec, grid, result, stats, o);
   return kExitOk;
@@ -197,6 +238,7 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", opts->resume, "Continue from DIR/map.checkpoint left by an interrupted run");
   cmd->add_flag("--force", opts->force, "Allow maps of more than 1e7 cells");
   cmd->add_flag("!--no-pictures", opts->pictures, "Skip map.png and map.svg");
+  cmd->add_flag("!--no-html", opts->html, "Skip map_trajectories.json and the explorer page map.html");
   cmd->callback([opts, &exit_code]() { exit_code = run_map_guarded(*opts); });
 }
 

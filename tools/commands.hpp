@@ -11,5 +11,6 @@ void add_map_command(CLI::App& app, int& exit_code);        // tools/cmd_map.cpp
 void add_dem_command(CLI::App& app, int& exit_code);        // tools/cmd_dem.cpp
 void add_dem_map_command(CLI::App& dem, int& exit_code);    // tools/cmd_dem_map.cpp (under `dem`)
 void add_calibrate_command(CLI::App& app, int& exit_code);  // tools/cmd_calibrate.cpp
+void add_report_command(CLI::App& app, int& exit_code);     // tools/cmd_report.cpp
 
 }  // namespace drft::cli

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Install every Debian package drft needs to build, test and benchmark.
-# Idempotent: does nothing (no apt-get update) when all packages are present.
+# Install every Debian package drft needs to build, test and benchmark, and the npm packages of
+# the browser tests (puppeteer-core in tests/browser, driving Debian's chromium; no browser download).
+# Idempotent: does nothing (no apt-get update, no npm) when everything is present.
 #   tools/install-deps.sh          build + test dependencies
 #   DRFT_EXTRA_PACKAGES="lammps" tools/install-deps.sh   also optional extras
 set -euo pipefail
@@ -11,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libcairo2-dev libopenmpi-dev openmpi-bin
   python3
+  chromium nodejs
 )
 # shellcheck disable=SC2206
 extra=(${DRFT_EXTRA_PACKAGES:-})
@@ -23,14 +25,32 @@ for p in "${packages[@]}"; do
   fi
 done
 
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+browser_tests="$root/tests/browser"
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# Browser tests: puppeteer-core at the locked version (npm ci), only when not installed yet.
+if [ ! -d "$browser_tests/node_modules/puppeteer-core" ]; then
+  if ! command -v npm >/dev/null 2>&1; then
+    SUDO=""
+    if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends npm || true
+  fi
+  if command -v npm >/dev/null 2>&1; then
+    echo "install-deps: npm ci in tests/browser (puppeteer-core)"
+    (cd "$browser_tests" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --silent) ||
+      echo "install-deps: npm ci failed; the browser tests will be skipped" >&2
+  else
+    echo "install-deps: no npm; the browser tests will be skipped" >&2
+  fi
+fi

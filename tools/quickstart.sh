@@ -30,4 +30,5 @@ if "$drft" map --help >/dev/null 2>&1 && [ -f data/configs/paper_map.json ]; the
   echo "== Behaviour maps: 55 angles x 65 Fr at Earth, Moon, Bennu (data/configs/paper_map.json) =="
   "$drft" map data/configs/paper_map.json -o "$out/paper_map"
   echo "  picture: $out/paper_map/map.png   table: $out/paper_map/map.csv   stats: $out/paper_map/map.json"
+  echo "  explorer page (open in a browser, works offline): $out/paper_map/map.html"
 fi

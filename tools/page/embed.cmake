@@ -1,0 +1,22 @@
+# Writes OUT, a header with the map page's template, style and script as string constants and the
+# SHA-256 of the style and script (for the page's Content Security Policy). Run at build time:
+#   cmake -DSRC=tools/page -DOUT=.../map_page_assets.hpp -P embed.cmake
+set(delim "drft_page_asset")
+set(body "// Generated from tools/page/ by tools/page/embed.cmake; do not edit.\n#pragma once\n\nnamespace drft::cli::page_assets {\n\n")
+foreach(pair "kTemplate;map_page.html" "kStyle;map_page.css" "kScript;map_page.js")
+  list(GET pair 0 name)
+  list(GET pair 1 file)
+  file(READ "${SRC}/${file}" text)
+  string(FIND "${text}" ")${delim}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} contains the raw-string delimiter )${delim}\"")
+  endif()
+  string(APPEND body "inline constexpr const char* ${name} = R\"${delim}(${text})${delim}\";\n\n")
+endforeach()
+file(SHA256 "${SRC}/map_page.css" style_sha)
+file(SHA256 "${SRC}/map_page.js" script_sha)
+string(APPEND body "inline constexpr const char* kStyleSha256 = \"${style_sha}\";\n")
+string(APPEND body "inline constexpr const char* kScriptSha256 = \"${script_sha}\";\n\n}  // namespace drft::cli::page_assets\n")
+file(WRITE "${OUT}.tmp" "${body}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUT}.tmp")
