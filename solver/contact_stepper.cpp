@@ -42,6 +42,7 @@ class CvodeStepper : public ContactStepper {
     const auto y = to_ode(s);
     cvode_.reset(t0, y.data());
     cvode_.set_root_directions(event_directions());
+    set_last(t0, s);
   }
 
   StepReport advance(double tout) override {
@@ -60,6 +61,50 @@ class CvodeStepper : public ContactStepper {
     return r;
   }
 
+  bool observes_steps() const override { return true; }
+
+  // CV_ONE_STEP calls toward tout. CV_NORMAL toward a tout beyond the events searches each step for
+  // roots over the whole step, as CV_ONE_STEP does, so both find the same events; a root past tout
+  // (which CV_NORMAL would not search for) ends the call at tout.
+  StepReport advance_observed(double tout, const StepObserver& seen) override {
+    StepReport r;
+    double y[kStateSize];
+    double t_lo = t_;
+    while (true) {
+      const AdvanceResult a = cvode_.advance_one_step(tout, y);
+      if (a.status == AdvanceStatus::Failure) {
+        r.status = StepStatus::Failure;
+        r.message = a.message;
+        r.t = t_;  // the state at the last step, as CV_NORMAL returns it
+        r.state = from_ode(y_last_.data());
+        return r;
+      }
+      if (a.t >= tout) {
+        if (tout > t_lo) seen(t_lo, tout);
+        r.t = tout;
+        r.state = interpolate(tout);
+        set_last(tout, r.state);
+        return r;
+      }
+      seen(t_lo, a.t);
+      set_last(a.t, from_ode(y));
+      t_lo = a.t;
+      if (a.status == AdvanceStatus::Root) {
+        r.status = StepStatus::Event;
+        for (int i = 0; i < kContactEventCount; ++i) r.fired[i] = a.roots[i];
+        r.t = a.t;
+        r.state = from_ode(y);
+        return r;
+      }
+    }
+  }
+
+  ScaledState interpolate(double t) const override {
+    double y[kStateSize];
+    cvode_.interpolate(t, y);
+    return from_ode(y);
+  }
+
   StepperCounts counts() const override {
     const CvodeStats s = cvode_.stats();
     StepperCounts c;
@@ -74,6 +119,12 @@ class CvodeStepper : public ContactStepper {
   }
 
  private:
+  void set_last(double t, const ScaledState& s) {
+    t_ = t;
+    y_last_ = to_ode(s);
+  }
+  double t_ = 0;                              // last state returned (observed stepping)
+  std::array<double, kStateSize> y_last_{};
   static CvodeOptions options(const SolverOptions& o) {
     CvodeOptions c;
     c.bdf = o.method != SolverMethod::Adams;

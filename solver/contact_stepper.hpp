@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,12 +50,21 @@ struct StepperCounts {
        nonlinear_fails = 0;
 };
 
+// Told, after each internal step, the interval (t0, t1] it covered (samples between steps).
+using StepObserver = std::function<void(double t0, double t1)>;
+
 class ContactStepper {
  public:
   virtual ~ContactStepper() = default;
   virtual void begin_impact() = 0;                          // a new impact: restart the step budget
   virtual void start(double t0, const ScaledState& s) = 0;  // begin a contact phase (re-initialise)
   virtual StepReport advance(double tout) = 0;             // toward tout; stops at events
+  // As advance(tout), taking the same steps and stopping at the same events, but reporting each
+  // step to `seen`, after which interpolate() gives the state anywhere inside it. False when
+  // the stepper has no such mode (then sample through the returns of advance()).
+  virtual bool observes_steps() const { return false; }
+  virtual StepReport advance_observed(double tout, const StepObserver& seen) { (void)seen; return advance(tout); }
+  virtual ScaledState interpolate(double t) const { (void)t; return {}; }
   virtual StepperCounts counts() const = 0;                 // cumulative since construction
 };
 

@@ -191,7 +191,11 @@ void CvodeIntegrator::set_root_directions(const std::vector<int>& directions) {
   check(CVodeSetRootDirection(impl_->mem.get(), d.data()), "CVodeSetRootDirection");
 }
 
-AdvanceResult CvodeIntegrator::advance(double tout, double* y) {
+AdvanceResult CvodeIntegrator::advance(double tout, double* y) { return advance_task(tout, y, CV_NORMAL); }
+
+AdvanceResult CvodeIntegrator::advance_one_step(double tout, double* y) { return advance_task(tout, y, CV_ONE_STEP); }
+
+AdvanceResult CvodeIntegrator::advance_task(double tout, double* y, int task) {
   Impl& m = *impl_;
   AdvanceResult r;
   const long used = m.totals.steps + m.current().steps - m.budget_base;
@@ -203,7 +207,7 @@ AdvanceResult CvodeIntegrator::advance(double tout, double* y) {
   }
   check(CVodeSetMaxNumSteps(m.mem.get(), left), "CVodeSetMaxNumSteps");
   sunrealtype t = 0;
-  const int flag = CVode(m.mem.get(), tout, m.y.get(), &t, CV_NORMAL);
+  const int flag = CVode(m.mem.get(), tout, m.y.get(), &t, task);
   if (m.error) {
     auto e = m.error;
     m.error = nullptr;

@@ -118,11 +118,18 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
     // ---- contact phase: integrate with events ---------------------------
     m.stepper->start(t, s);
     const double every = spec.output.sample_every_scaled;
-    const bool dense = spec.output.trajectory;
+    const bool between = spec.output.trajectory && spec.output.sample_between_steps && m.stepper->observes_steps();
+    const bool dense = spec.output.trajectory && !between;
+    const detail::StepObserver sample_inside = [&](double t0, double t1) {
+      while (run.next_sample <= t0) run.next_sample += every;
+      for (; run.next_sample <= t1; run.next_sample += every) {
+        run.sample(run.next_sample, m.stepper->interpolate(run.next_sample));
+      }
+    };
     while (true) {
       while (dense && run.next_sample <= t) run.next_sample += every;
       const double tout = dense ? std::min(run.next_sample, t_max) : t_max;
-      const detail::StepReport r = m.stepper->advance(tout);
+      const detail::StepReport r = between ? m.stepper->advance_observed(tout, sample_inside) : m.stepper->advance(tout);
       t = r.t;
       s = r.state;
       if (r.status == detail::StepStatus::Failure) {

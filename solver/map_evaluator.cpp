@@ -44,6 +44,7 @@ struct WorkerSolvers {
       s.gravity_mps2 = gravity_mps2;
       s.output.trajectory = true;
       s.output.sample_every_scaled = kPathSampleScaled;
+      s.output.sample_between_steps = true;  // the same steps and events as the untraced solvers
       tracing = std::make_unique<ImpactSolver>(s);
     }
     return *tracing;

@@ -57,6 +57,10 @@ class CvodeIntegrator {
   void set_root_directions(const std::vector<int>& directions);
   // Integrate toward tout (CV_NORMAL); y receives the state at the returned t.
   AdvanceResult advance(double tout, double* y);
+  // One internal step (CV_ONE_STEP; tout gives the direction): y receives the state at the
+  // returned t, the step's end or a root inside it. A sequence of these takes the same steps and
+  // finds the same roots as advance() toward a tout beyond them.
+  AdvanceResult advance_one_step(double tout, double* y);
   // Dense output inside the last step: y(t).
   void interpolate(double t, double* y) const;
   // Start counting toward options.max_steps from now (e.g. at the start of each impact).
@@ -65,6 +69,7 @@ class CvodeIntegrator {
   CvodeStats stats() const;
 
  private:
+  AdvanceResult advance_task(double tout, double* y, int task);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -48,6 +48,10 @@ struct LaunchSpec {
 struct OutputOptions {
   bool trajectory = true;            // record samples
   double sample_every_scaled = 0.01; // sample spacing / sqrt(R/g), > 0
+  // Sample by interpolating inside the integrator's own steps instead of stopping it at each
+  // sample time, so the steps, events and results are exactly those of a solve without samples
+  // (adaptive methods; a map's paths). Not a config key.
+  bool sample_between_steps = false;
 };
 
 // Everything one impact needs. The solver works in scaled units; gravity and the
