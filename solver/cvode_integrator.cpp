@@ -39,6 +39,7 @@ struct CvodeIntegrator::Impl {
   // CVODE memory is freed first and the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
   std::unique_ptr<_generic_N_Vector, VectorDeleter> y;
+  std::unique_ptr<_generic_N_Vector, VectorDeleter> dense;  // interpolate()'s output (made on first use)
   std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> A;
   std::unique_ptr<_generic_SUNLinearSolver, LinSolDeleter> LS;
   std::unique_ptr<_generic_SUNNonlinearSolver, NonlinSolDeleter> NLS;
@@ -229,11 +230,11 @@ AdvanceResult CvodeIntegrator::advance_task(double tout, double* y, int task) {
 }
 
 void CvodeIntegrator::interpolate(double t, double* y) const {
-  N_Vector v = N_VClone(impl_->y.get());
+  if (!impl_->dense) impl_->dense.reset(check_ptr(N_VClone(impl_->y.get()), "N_VClone"));
+  N_Vector v = impl_->dense.get();
   check(CVodeGetDky(impl_->mem.get(), t, 0, v), "CVodeGetDky");
   const double* vv = N_VGetArrayPointer(v);
   for (int i = 0; i < impl_->n; ++i) y[i] = vv[i];
-  N_VDestroy(v);
 }
 
 void CvodeIntegrator::restart_step_budget() { impl_->budget_base = impl_->totals.steps + impl_->current().steps; }

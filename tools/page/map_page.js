@@ -273,11 +273,15 @@
     else { y0 = Math.min(y0, 0); }
     const padx = 0.04 * (x1 - x0 || 1), pady = 0.06 * (y1 - y0 || 1);
     x0 -= padx; x1 += padx; y0 -= pady; y1 += pady;
-    const W = 600, H = 300, L = 52, R = 12, T = 24, B = 40, pw = W - L - R, ph = H - T - B;
-    let sx = pw / (x1 - x0), sy = ph / (y1 - y0);
-    if (kind === "xz") {  // equal scales, so the disc is round
-      const s = Math.min(sx, sy); sx = sy = s;
+    const W = 600, L = 52, R = 12, T = 24, B = 40, pw = W - L - R;
+    let ph = 236, sx = pw / (x1 - x0), sy = ph / (y1 - y0);
+    if (kind === "xz") {  // equal scales, so the disc is round; the height follows the path's extent
+      const s = Math.min(sx, 320 / (y1 - y0));
+      sx = sy = s;
+      ph = Math.max(120, (y1 - y0) * s);
+      y1 = y0 + ph / s;
     }
+    const H = T + ph + B;
     const X = (x) => L + (x - x0) * sx, Y = (z) => T + (z - y0) * sy;  // z down
     const svg = sv("svg", { viewBox: "0 0 " + W + " " + H, role: "img", "aria-label": title, "data-kind": kind });
     const t = sv("text", { x: L, y: 15 }); t.textContent = title; svg.appendChild(t);
