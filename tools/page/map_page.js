@@ -150,13 +150,37 @@
     p.plot = { x: M.left, y: M.top, w: pw, h: ph };
     const codes = m.cells[p.g].code;
     const xs = (j) => Math.round(M.left + (j * pw) / nf), ys = (i) => Math.round(M.top + ph - (i * ph) / na);
-    for (let i = 0; i < na; ++i) {
-      const y0 = ys(i + 1), y1 = ys(i);
-      for (let j = 0; j < nf; ++j) {
-        const o = OUTCOMES[codes[i * nf + j]] || OUTCOMES["9"];
-        const x0 = xs(j), x1 = xs(j + 1);
-        ctx.fillStyle = o.colour; ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
-        if (usePatterns && o.pattern) { ctx.fillStyle = pattern(ctx, o.pattern); ctx.fillRect(x0, y0, x1 - x0, y1 - y0); }
+    // The cells as an image of one pixel per cell (made once per panel), scaled without smoothing.
+    if (!p.image) {
+      const img = document.createElement("canvas");
+      img.width = nf; img.height = na;
+      const ictx = img.getContext("2d"), px = ictx.createImageData(nf, na);
+      const rgb = {};
+      for (const k of Object.keys(OUTCOMES)) {
+        const h = OUTCOMES[k].colour;
+        rgb[k] = [parseInt(h.slice(1, 3), 16), parseInt(h.slice(3, 5), 16), parseInt(h.slice(5, 7), 16)];
+      }
+      for (let i = 0; i < na; ++i) {
+        for (let j = 0; j < nf; ++j) {
+          const c = rgb[codes[i * nf + j]] || rgb["9"], q = 4 * ((na - 1 - i) * nf + j);
+          px.data[q] = c[0]; px.data[q + 1] = c[1]; px.data[q + 2] = c[2]; px.data[q + 3] = 255;
+        }
+      }
+      ictx.putImageData(px, 0, 0);
+      p.image = img;
+    }
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(p.image, M.left, M.top, pw, ph);
+    if (usePatterns) {  // runs of patterned cells along each row
+      for (let i = 0; i < na; ++i) {
+        const y0 = ys(i + 1), y1 = ys(i);
+        for (let j = 0; j < nf;) {
+          const code = codes[i * nf + j], o = OUTCOMES[code] || OUTCOMES["9"];
+          let e = j + 1;
+          while (e < nf && codes[i * nf + e] === code) ++e;
+          if (o.pattern) { ctx.fillStyle = pattern(ctx, o.pattern); ctx.fillRect(xs(j), y0, xs(e) - xs(j), y1 - y0); }
+          j = e;
+        }
       }
     }
     if (showDisagreement && disagreement[p.mi][p.g].size) {
@@ -561,4 +585,5 @@
     disagreeing: () => disagreeingCells,
   };
   init();
+  window.drftExplorer.readyMs = performance.now();  // since navigation started
 })();
