@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# MPI invariance of drft map: `mpirun -np K drft map` writes the same map.csv as the
-# threaded run, for a full and an adaptive map (registered in tests.cmake when
+# MPI invariance of drft map: `mpirun -np K drft map` writes the same map.csv (and the same
+# paths for map.html) as the threaded run, for a full and an adaptive map (registered in tests.cmake when
 # DRFT_WITH_MPI is ON).   usage: map_mpi_test.sh DRFT_BINARY MPIEXEC NP SCRATCH_DIR
 set -euo pipefail
 drft="$1"; mpiexec="$2"; np="$3"; dir="$4"
@@ -21,6 +21,10 @@ for mode in full adaptive; do
   "$mpiexec" -np "$np" --oversubscribe "$drft" map "$dir/config.json" -o "$dir/mpi_$mode" --threads 1 -q \
     "${set_mode[@]}"
   cmp "$dir/threads_$mode/map.csv" "$dir/mpi_$mode/map.csv"
+  # The explorer page's paths: every rank's cases, merged by rank 0 (no rank files left).
+  cmp "$dir/threads_$mode/map_trajectories.json" "$dir/mpi_$mode/map_trajectories.json"
+  test -s "$dir/mpi_$mode/map.html"
+  ! ls "$dir/mpi_$mode" | grep -q rank
   python3 - "$dir/mpi_$mode/map.json" "$np" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
