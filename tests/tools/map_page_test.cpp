@@ -205,6 +205,13 @@ TEST(MapPage, ReportRebuildsThePageAndRejectsBadDirectories) {
   const auto broken = run_drft("report " + dir + "/broken", dir);
   EXPECT_EQ(broken.code, 2);
   EXPECT_NE(broken.err.find(dir + "/broken/map.csv"), std::string::npos) << broken.err;
+  std::filesystem::create_directories(dir + "/bad_paths");
+  std::filesystem::copy_file(dir + "/out/map.json", dir + "/bad_paths/map.json");
+  std::filesystem::copy_file(dir + "/out/map.csv", dir + "/bad_paths/map.csv");
+  std::ofstream(dir + "/bad_paths/map_trajectories.json") << "{\"format\": \"drft-map-trajectories/1\"}";
+  const auto bad_paths = run_drft("report " + dir + "/bad_paths", dir);
+  EXPECT_EQ(bad_paths.code, 2);
+  EXPECT_NE(bad_paths.err.find(dir + "/bad_paths/map_trajectories.json"), std::string::npos) << bad_paths.err;
 }
 
 // The edge columns of the heading band and of the legend row are background: nothing is cut.

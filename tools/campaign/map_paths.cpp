@@ -97,9 +97,9 @@ void paths_from_json(const nlohmann::json& j, const std::string& source, PathSto
       store.put(c, std::move(p));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw Error(source + ": malformed trajectories file: " + e.what());
+    throw ConfigError(source, source + ": malformed trajectories file: " + e.what());
   } catch (const Error& e) {
-    throw Error(source + ": malformed trajectories file: " + e.what());
+    throw ConfigError(source, source + ": malformed trajectories file: " + e.what());
   }
 }
 

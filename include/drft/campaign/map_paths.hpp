@@ -70,7 +70,7 @@ class PathStore {
 // map_trajectories.json of a DRFT map: {"format", "stride", "max_points", "froude_exact", "paths":
 // [[gravity, angle, froude, position, [t...], [x...], [z...], [t_md, x_md, depth_md]], ...]}.
 nlohmann::json paths_to_json(const PathStore& store, const PathPlan& plan, bool froude_exact);
-// Inverse of paths_to_json; throws Error naming `source` for a malformed file.
+// Inverse of paths_to_json; throws ConfigError naming `source` for a malformed file.
 void paths_from_json(const nlohmann::json& j, const std::string& source, PathStore& store, PathPlan& plan,
                      bool& froude_exact);
 
