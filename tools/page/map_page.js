@@ -134,8 +134,8 @@
     const avail = Math.min(document.getElementById("maps").clientWidth || window.innerWidth, window.innerWidth - 16);
     const n = Math.max(...maps.map((m) => m.gravities.length));
     const per = Math.floor((avail - 12 * (n - 1)) / n);
-    const w = Math.max(260, Math.min(440, per));
-    return { w: Math.min(w, avail), h: Math.round(Math.min(w, avail) * 0.82) };
+    const w = per >= 260 ? Math.min(440, per) : Math.min(440, avail);  // too narrow: one panel per row
+    return { w, h: Math.round(w * 0.82) };
   }
 
   function drawPanel(p) {
