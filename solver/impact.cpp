@@ -164,7 +164,18 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
 
     // ---- contact phase: integrate with events ---------------------------
     m.stepper->start(t, s);
-    const bool dense = spec.output.trajectory;
+    const bool between = spec.output.trajectory && spec.output.sample_between_steps && m.stepper->observes_steps();
+    const bool dense = spec.output.trajectory && !between;
+    // Samples inside each integrator step (t0, t1], by the stepper's interpolant; stops when the
+    // sample clock no longer advances (run.sampling_stalled, checked after the step).
+    const detail::StepObserver sample_inside = [&](double t0, double t1) {
+      while (run.next_sample <= t0 && run.advance_sample()) {
+      }
+      while (!run.sampling_stalled && run.next_sample <= t1) {
+        run.sample(run.next_sample, m.stepper->interpolate(run.next_sample));
+        if (!run.advance_sample()) break;
+      }
+    };
     while (true) {
       while (dense && run.next_sample <= t && run.advance_sample()) {
       }
@@ -173,7 +184,7 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
         break;
       }
       const double tout = dense ? std::min(run.next_sample, t_max) : t_max;
-      const detail::StepReport r = m.stepper->advance(tout);
+      const detail::StepReport r = between ? m.stepper->advance_observed(tout, sample_inside) : m.stepper->advance(tout);
       stalled_returns = r.t > t ? 0 : stalled_returns + 1;
       t = r.t;
       s = r.state;

@@ -49,6 +49,10 @@ struct OutputOptions {
   bool trajectory = true;            // record samples
   double sample_every_scaled = 0.01; // sample spacing / sqrt(R/g), > 0
   double max_rows = 1e7;             // most trajectory rows t_max / sample_every may ask for
+  // Sample by interpolating inside the integrator's own steps instead of stopping it at each
+  // sample time, so the steps, events and results are exactly those of a solve without samples
+  // (adaptive methods; a map's paths). Not a config key.
+  bool sample_between_steps = false;
 };
 
 // The fixed_rk4 clock bound: t_max_scaled / dt_scaled at most this, so that t + dt > t at every
