@@ -3,12 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
 
 namespace drft::dem {
 
 std::string to_string(RestRule r) { return r == RestRule::Speed ? "speed" : "excursion"; }
-RestRule parse_rest_rule(const std::string& name) { return name == "speed" ? RestRule::Speed : RestRule::Excursion; }
+RestRule parse_rest_rule(const std::string& name) {
+  if (name == "speed") return RestRule::Speed;
+  if (name == "excursion") return RestRule::Excursion;
+  throw ConfigError("outcome.rest_rule", "outcome.rest_rule = \"" + name + "\": unknown choice; valid: excursion, speed");
+}
 
 ImpactClassifier::ImpactClassifier(const ImpactOutcomeOptions& options, const ClassifierGeometry& geometry)
     : o_(options),

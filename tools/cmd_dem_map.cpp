@@ -17,6 +17,7 @@
 #include "drft/common/progress.hpp"
 #include "drft/common/units.hpp"
 #include "drft/dem/dem_map.hpp"
+#include "drft/dem/work_bounds.hpp"
 #include "map_mpi.hpp"
 #include "map_page.hpp"
 #include "map_render.hpp"
@@ -154,6 +155,22 @@ void print_summary(const DemMapOptions& o, const DemMapSpec& spec, const MapResu
               o.pictures ? ", map.png, map.svg, collapse.png" : "");
 }
 
+// The work of the gravity's most expensive case (the largest Fr: the smallest time step) over
+// outcome.t_max_scaled, bounded like `dem impact` (docs/errors.md, "Bounds on derived work").
+DemWork case_work(const DemMapSpec& spec, const Bed& bed) {
+  ImpactSpec s = spec.impact;
+  s.launch.froude = dem_case_grid(spec).froude().back();
+  const double R = s.projectile.radius_m;
+  DemWork w;
+  w.dt_s = impact_time_step(bed, make_contact_law(spec.contact), s).dt_s;
+  w.duration_s = s.outcome.t_max_scaled * time_scale(bed.gravity_mps2, R);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "outcome.t_max_scaled %.3g (%.3g s)", s.outcome.t_max_scaled, w.duration_s);
+  w.duration = buf;
+  w.sample_every_steps = spec.case_trajectories ? s.sample_every_steps : 0;
+  return w;
+}
+
 // Everything rank 0 writes while the map runs, and the rows of every case for map.json.
 struct Writers {
   std::unique_ptr<CheckpointWriter> checkpoint;
@@ -200,6 +217,7 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
       s.launch.x_m = repeat_launch_x_m(spec, *beds.beds[g], r);
       check_impact_preconditions(*beds.beds[g], make_contact_law(spec.contact), s);
     }
+    check_dem_work(case_work(spec, *beds.beds[g]), DemLimits{});  // the largest Fr takes the most steps
   }
   if (writer && !o.job.quiet) {
     for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
