@@ -142,11 +142,7 @@ class CvodeStepper : public ContactStepper {
 // --- Fixed-step classical RK4 (the seed paper's method) ----------------------
 class Rk4Stepper : public ContactStepper {
  public:
-  // The step budget: max_steps, but never fewer than the steps to t_max (a fixed-step run is
-  // bounded by t_max / dt_scaled, itself bounded before the run: work_bounds).
-  Rk4Stepper(DiscOde& ode, const SolverOptions& opt)
-      : ode_(ode), dt_(opt.dt_scaled),
-        max_steps_(std::max(opt.max_steps, static_cast<long>(std::ceil(opt.t_max_scaled / opt.dt_scaled)) + 1)) {}
+  Rk4Stepper(DiscOde& ode, const SolverOptions& opt) : ode_(ode), dt_(opt.dt_scaled), max_steps_(opt.max_steps) {}
 
   void begin_impact() override { budget_base_ = counts_.steps; }
 

@@ -93,7 +93,7 @@ try {
   const fr = Number(row[col("froude")]).toFixed(3), angle = Number(row[col("angle_deg")]).toFixed(2);
   check(tip.text.includes("Fr " + fr) && tip.text.includes("launch angle " + angle),
     `tooltip names the cell's Fr ${fr} and angle ${angle}: ${JSON.stringify(tip.text)}`);
-  const outcome = { ricochet: "ricochet", roll_out: "roll-out", full_stop: "full-stop", unresolved: "unresolved" }[row[col("outcome")]];
+  const outcome = row[col("outcome")];
   check(tip.text.includes("outcome " + outcome), `tooltip gives the outcome ${outcome}`);
   check(tip.text.includes("max depth " + Number(row[col("max_depth_over_radius")]).toFixed(3) + " R"), "tooltip gives the max depth");
   check(tip.text.includes("end time " + Number(row[col("end_time_scaled")]).toFixed(2)), "tooltip gives the end time");

@@ -61,7 +61,7 @@ TEST(FixedRk4, FineStepArcAgreesWithBdf) {
     rk.solver.method = SolverMethod::FixedRk4;
     rk.solver.integration.mode = IntegrationMode::Arc;
     rk.solver.dt_scaled = 3.49e-5;
-    rk.solver.max_steps = 1000000;  // fixed steps are budgeted max(max_steps, t_max / dt)
+    rk.solver.max_steps = 1000000;  // solver.max_steps caps fixed steps too; 10x finer steps need more
     const ImpactResult a = run_impact(rk);
     const ImpactResult b = run_impact(base(c.fr, c.angle));
     EXPECT_NE(a.outcome, Outcome::Unresolved) << a.reason;

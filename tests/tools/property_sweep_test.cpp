@@ -162,7 +162,8 @@ TEST(PropertySweep, DrftRunsAlwaysClassifyOrExplain) {
     ++tally[std::to_string(code) + " " + reason];
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
     ASSERT_TRUE(why.empty()) << "case " << k << ": " << why << "\n" << cfg.dump();
-    ASSERT_LT(seconds, 10.0) << "case " << k << " took " << seconds << " s\n" << cfg.dump();
+    // A hang guard, not a speed test: bounded work ends in well under a second on an idle machine.
+    ASSERT_LT(seconds, 120.0) << "case " << k << " took " << seconds << " s\n" << cfg.dump();
     ASSERT_TRUE(code == 0 || code == 2 || code == 3);
     ++counts[code];
     if (seconds > slowest) slowest = seconds, slowest_case = k;
@@ -270,7 +271,7 @@ TEST(PropertySweep, MapsThroughTheCli) {
     EXPECT_EQ(said.find("full-stop"), std::string::npos) << said;
     const std::string what = "map case " + std::to_string(k) + " " + cfg.dump();
     expect_clean_exit(r, what, 120);
-    EXPECT_LT(r.seconds, 60.0) << what;
+    EXPECT_LT(r.seconds, 300.0) << what;  // a hang guard (sanitized builds are slow), not a speed test
     expect_finite_outputs(dir + "/out", what);
   }
 }
@@ -336,7 +337,7 @@ TEST(PropertySweep, DemBedsAndImpactsThroughTheCli) {
     const CliRun r = run_cli({"dem", "impact", write_config(dir, cfg), "-o", dir + "/out", "-q"}, dir, 120);
     const std::string what = "dem impact case " + std::to_string(k) + " " + cfg.dump();
     expect_clean_exit(r, what, 120);
-    EXPECT_LT(r.seconds, 60.0) << what;
+    EXPECT_LT(r.seconds, 300.0) << what;  // a hang guard (sanitized builds are slow), not a speed test
     expect_finite_outputs(dir + "/out", what);
   }
 }

@@ -10,8 +10,8 @@
   // Cell codes (campaign CellCode) and how each is drawn.
   const OUTCOMES = {
     "0": { name: "ricochet", colour: "#ffffff", pattern: null },
-    "1": { name: "roll-out", colour: "#ff8c00", pattern: "stripes" },
-    "2": { name: "full-stop", colour: "#000000", pattern: null },
+    "1": { name: "roll_out", colour: "#ff8c00", pattern: "stripes" },
+    "2": { name: "full_stop", colour: "#000000", pattern: null },
     "3": { name: "unresolved", colour: "#dc1414", pattern: "cross" },
     "4": { name: "failed", colour: "#dc1414", pattern: "cross" },
     "5": { name: "mixed (positions disagree)", colour: "#969696", pattern: "dots" },
@@ -446,7 +446,7 @@
       box.appendChild(el("h3", null, (m.kind === "dem" ? "DEM map" : "DRFT map") + ": " + m.source));
       const t = el("table");
       const head = el("tr");
-      for (const h of ["gravity", "ricochet", "roll-out", "full-stop", "unresolved / failed", "mixed", "roll-out / ricochet"]) head.appendChild(el("th", null, h));
+      for (const h of ["gravity", "ricochet", "roll_out", "full_stop", "unresolved / failed", "mixed", "roll_out / ricochet"]) head.appendChild(el("th", null, h));
       t.appendChild(head);
       for (const g of m.gravities) {
         const f = g.fractions || {}, tr = el("tr");
