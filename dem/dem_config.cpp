@@ -349,17 +349,23 @@ IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& 
 
 namespace {
 
+// A map's bed path, absolute: the map's fingerprint (and so --resume) must not depend on the
+// directory the command was run from or on how the config's path was spelled.
+std::string map_bed_path(const std::string& p, const std::string& dir) {
+  return std::filesystem::absolute(resolve_path(p, dir)).lexically_normal().string();
+}
+
 void read_map_bed(ConfigReader& root, const std::string& dir, DemMapSpec& spec) {
   const Json* bed = root.raw("bed");
   if (bed == nullptr) root.fail("bed", "required: a bed file, or {\"config\": a drft dem bed config}");
   if (bed->is_string()) {
-    spec.bed_path = resolve_path(bed->get<std::string>(), dir);
+    spec.bed_path = map_bed_path(bed->get<std::string>(), dir);
     spec.resolved["bed"] = spec.bed_path;
     return;
   }
   if (!bed->is_object()) root.fail("bed", "must be a bed file name or {\"config\": a drft dem bed config}");
   ConfigReader b = root.object("bed");
-  spec.bed_config_path = resolve_path(b.require_string("config"), dir);
+  spec.bed_config_path = map_bed_path(b.require_string("config"), dir);
   b.finish();
   spec.resolved["bed"] = {{"config", spec.bed_config_path}};
 }

@@ -159,9 +159,12 @@ bool has_mixed(const MapPicture& pic) {
 
 void draw_legend(cairo_t* cr, const PictureLayout& layout, bool with_mixed) {
   const auto items = legend_items(with_mixed);
-  double x = layout.panels.front().x;
   const double y = layout.height - 34;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  double total = -kLegendGap;
+  for (const auto& it : items) total += legend_item_width(cr, it.second);
+  // Aligned with the first panel, moved left when the panels are centred in a wider picture.
+  double x = std::max(4.0, std::min(layout.panels.front().x, layout.width - kRight - total));
   for (const auto& it : items) {
     double r, g, b;
     outcome_colour(it.first, r, g, b);

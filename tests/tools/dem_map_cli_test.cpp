@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "map_cli_util.hpp"
 #include "subprocess_util.hpp"
@@ -119,6 +120,24 @@ TEST(DemMap, KilledRunFinishesWithResumeAndMatchesACleanRun) {
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(test::slurp(out + "/map.csv"), test::slurp(dir + "/clean/map.csv"));
   EXPECT_EQ(nlohmann::json::parse(test::slurp(out + "/map.json"))["counts"]["solved_this_run"].get<std::size_t>(), 0u);
+}
+
+// The same config named from another directory (a relative bed path inside it) resumes the same map.
+TEST(DemMap, ResumeDoesNotDependOnTheWorkingDirectory) {
+  const std::string dir = test::scratch_dir("dem_map_cwd");
+  const std::string data = std::string(DRFT_SOURCE_DIR) + "/tests/data/dem_map";
+  std::filesystem::copy_file(data + "/tiny_bed.json", dir + "/tiny_bed.json");
+  nlohmann::json c = nlohmann::json::parse(test::slurp(data + "/tiny_map.json"));
+  c["bed"]["config"] = "tiny_bed.json";
+  std::ofstream(dir + "/map.json") << c.dump(2);
+  const std::filesystem::path here = std::filesystem::current_path();
+  std::filesystem::current_path(dir);  // the first run names the config relative to its folder
+  const int first = test::run_drft("dem map map.json -o out --threads 2 -q --no-pictures", dir).code;
+  std::filesystem::current_path(here);
+  ASSERT_EQ(first, 0);
+  const auto again = test::run_drft("dem map " + dir + "/map.json -o " + dir + "/out --resume -q --no-pictures", dir);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(dir + "/out/map.json"))["counts"]["solved_this_run"].get<std::size_t>(), 0u);
 }
 
 TEST(DemMap, ALaunchOutsideTheBedIsRefusedBeforeAnyCase) {
