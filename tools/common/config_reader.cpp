@@ -295,6 +295,9 @@ void apply_override(Json& root, const std::string& assignment) {
   if (!valid_utf8(assignment)) {
     throw ConfigError("--set", "--set " + escaped(assignment) + ": not valid UTF-8 text");
   }
+  if (std::any_of(assignment.begin(), assignment.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
+    throw ConfigError("--set", "--set " + escaped(assignment) + ": contains a control character (NUL, newline, tab, ...)");
+  }
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw ConfigError("--set", "--set " + assignment + ": expected KEY=VALUE, e.g. --set launch.angle_deg=30");
