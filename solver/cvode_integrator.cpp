@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -16,8 +17,16 @@
 namespace drft {
 namespace {
 
+// The name of a CVODE return flag. CVodeGetReturnFlagName returns a string the caller must free.
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name != nullptr ? name : "unknown flag " + std::to_string(flag);
+  std::free(name);
+  return out;
+}
+
 void check(int flag, const char* call) {
-  if (flag < 0) throw SolverError(std::string(call) + " failed: " + CVodeGetReturnFlagName(flag));
+  if (flag < 0) throw SolverError(std::string(call) + " failed: " + flag_name(flag));
 }
 template <class T>
 T* check_ptr(T* p, const char* call) {
@@ -224,7 +233,7 @@ AdvanceResult CvodeIntegrator::advance_task(double tout, double* y, int task) {
   } else if (flag < 0) {
     r.status = AdvanceStatus::Failure;
     r.message = flag == CV_TOO_MUCH_WORK ? "step limit reached (" + std::to_string(m.opt.max_steps) + " steps)"
-                                         : std::string("CVode: ") + CVodeGetReturnFlagName(flag);
+                                         : "CVode: " + flag_name(flag);
   }
   return r;
 }
