@@ -27,6 +27,9 @@ TEST(Override, InvalidUtf8IsAConfigErrorThatPrints) {
   EXPECT_NE(override_error("launch.\xC0\xAF=1").find("not valid UTF-8"), std::string::npos);  // overlong
   EXPECT_NE(override_error("x=\xED\xA0\x80").find("not valid UTF-8"), std::string::npos);     // surrogate
   EXPECT_NE(override_error("x=\xF4\x90\x80\x80").find("not valid UTF-8"), std::string::npos); // > U+10FFFF
+  // A NUL or another control character would truncate or garble the message: refused, shown escaped.
+  EXPECT_EQ(override_error(std::string("\0t=1", 4)), "--set \\x00t=1: contains a control character (NUL, newline, tab, ...)");
+  EXPECT_NE(override_error("gravity=moon\tx").find("contains a control character"), std::string::npos);
 }
 
 TEST(Override, ValidUtf8PassesThrough) {

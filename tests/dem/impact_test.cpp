@@ -148,6 +148,8 @@ TEST(Impact, ALaunchNoFreeFlightCanReachIsRefused) {
     FAIL() << "a launch inside the grains was accepted";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.path(), "launch.height_over_radius");
+    EXPECT_NE(std::string(e.what()).find("its free-flight path back to the apex never clears them"), std::string::npos)
+        << e.what();
   }
 }
 
