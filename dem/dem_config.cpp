@@ -258,7 +258,10 @@ ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& di
   s.launch.froude = l.optional_number("froude", Range::open(0.0, 1e4));
   s.launch.speed_mps = l.optional_number("speed_mps", Range::open(0.0, 1e4, "m/s"));
   if (s.launch.froude.has_value() == s.launch.speed_mps.has_value()) {
-    l.fail(s.launch.froude ? "speed_mps" : "froude", "give exactly one of launch.froude and launch.speed_mps");
+    l.fail(s.launch.froude ? "speed_mps" : "froude",
+           s.launch.froude ? "give exactly one of launch.froude and launch.speed_mps (on the command line: --unset "
+                             "launch.froude --set launch.speed_mps=...)"
+                           : "give exactly one of launch.froude and launch.speed_mps");
   }
   s.launch.angle_rad = deg_to_rad(l.number("angle_deg", 45.0, Range::open_closed(0.0, 90.0, "deg")));
   s.launch.height_over_radius = l.number("height_over_radius", 0.0, Range::closed(0.0, 1e3));

@@ -14,7 +14,8 @@ Projectile read_projectile(ConfigReader& r) {
   const auto density = r.optional_number("density_kgpm3", Range::open(0.0, 1e6, "kg/m^3"));
   const auto mass = r.optional_number("mass_per_length_kgpm", Range::open(0.0, 1e9, "kg/m"));
   if (density && mass) {
-    r.fail("mass_per_length_kgpm", "give either density_kgpm3 or mass_per_length_kgpm, not both");
+    r.fail("mass_per_length_kgpm", "give either density_kgpm3 or mass_per_length_kgpm, not both (on the command line: --unset "
+           "projectile.density_kgpm3 --set projectile.mass_per_length_kgpm=...)");
   }
   const double rho = density.value_or(2500.0);
   p.mass_per_length_kgpm = mass ? *mass : rho * kPi * p.radius_m * p.radius_m;
@@ -90,7 +91,8 @@ LaunchSpec read_launch(ConfigReader& r, double g, double radius_m) {
   LaunchSpec l;
   const auto fr = r.optional_number("froude", Range::open_closed(0.0, 1000.0));
   const auto v = r.optional_number("speed_mps", Range::open_closed(0.0, 1e4, "m/s"));
-  if (fr && v) r.fail("speed_mps", "give either froude or speed_mps, not both");
+  if (fr && v) r.fail("speed_mps", "give either froude or speed_mps, not both (on the command line: --unset launch.froude "
+                                      "--set launch.speed_mps=...)");
   if (!fr && !v) r.fail("froude", "required: launch.froude or launch.speed_mps");
   l.froude = fr ? *fr : froude(*v, g, radius_m);
   l.angle_rad = deg_to_rad(r.require_number("angle_deg", Range::open_closed(0.0, 90.0, "deg")));

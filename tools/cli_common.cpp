@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
@@ -10,22 +11,78 @@
 
 namespace drft::cli {
 
-void add_job_options(CLI::App& cmd, JobOptions& opts, const std::string& default_out) {
-  opts.out_dir = default_out;
-  cmd.add_option("CONFIG", opts.config, "JSON configuration file (see data/configs/)")->required();
-  cmd.add_option("-o,--out", opts.out_dir, "Output directory")->capture_default_str();
-  cmd.add_option("--set", opts.sets,
-                 "Override one config key: --set launch.angle_deg=30 (VALUE parsed as JSON, else a string); "
+void add_override_options(CLI::App& cmd, std::vector<std::string>& sets, std::vector<std::string>& unsets,
+                          const std::string& set_example) {
+  cmd.add_option("--set", sets,
+                 "Override one config key: --set " + set_example +
+                     " (one word KEY=VALUE; VALUE parsed as JSON, else a string; a relative path is relative to "
+                     "the working directory); repeatable")
+      ->allow_extra_args(false);
+  cmd.add_option("--unset", unsets,
+                 "Remove one config key, applied before --set: --unset launch.froude --set launch.speed_mps=3; "
                  "repeatable")
       ->allow_extra_args(false);
+}
+
+void add_job_options(CLI::App& cmd, JobOptions& opts, const std::string& default_out,
+                     const std::string& set_example) {
+  opts.out_dir = default_out;
+  cmd.add_option("CONFIG", opts.config, "JSON configuration file (see data/configs/)")->required();
+  cmd.add_option("-o,--out", opts.out_dir, "Output directory (created if absent)")->capture_default_str();
+  add_override_options(cmd, opts.sets, opts.unsets, set_example);
   cmd.add_flag("-q,--quiet", opts.quiet, "No progress or summary lines on stderr/stdout");
   cmd.add_flag("--progress", opts.progress, "Show progress even when stderr is not a terminal");
 }
 
+namespace {
+
+// True for a key whose value names a file: its last segment is one of the path keys of the configs.
+bool is_path_key(const std::string& key) {
+  const auto dot = key.rfind('.');
+  const std::string last = dot == std::string::npos ? key : key.substr(dot + 1);
+  return last == "medium" || last == "bed" || last == "config" || last == "path" || last == "file";
+}
+
+// A relative file path in a --set of a path key, made absolute against the working directory. A name
+// without a folder or an extension (a medium preset such as paper_fit) is left alone.
+std::string with_cwd_path(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || !is_path_key(assignment.substr(0, eq))) return assignment;
+  const std::string text = assignment.substr(eq + 1);
+  if (text.empty() || text.front() == '"' || text.front() == '{' || text.front() == '[') return assignment;
+  const std::filesystem::path p(text);
+  if (p.is_absolute() || (!p.has_parent_path() && !p.has_extension())) return assignment;
+  return assignment.substr(0, eq + 1) + (std::filesystem::current_path() / p).lexically_normal().string();
+}
+
+}  // namespace
+
+void apply_command_line(nlohmann::json& root, const std::vector<std::string>& sets,
+                        const std::vector<std::string>& unsets) {
+  for (const auto& k : unsets) apply_unset(root, k);
+  for (const auto& s : sets) apply_override(root, with_cwd_path(s));
+}
+
 nlohmann::json load_config(const JobOptions& opts) {
   nlohmann::json root = load_json_file(opts.config);
-  for (const auto& s : opts.sets) apply_override(root, s);
+  apply_command_line(root, opts.sets, opts.unsets);
   return root;
+}
+
+void install_failure_message(CLI::App& app, const std::vector<std::string>& args) {
+  bool split_set = false;  // "--set KEY VALUE": the VALUE becomes an unexpected argument
+  for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == "--set" && args[i + 1].find('=') == std::string::npos) split_set = true;
+  }
+  app.failure_message([split_set](const CLI::App*, const CLI::Error& e) {
+    std::string msg = std::string("error: ") + e.what() + "\n";
+    if (split_set) {
+      msg += "hint: --set takes one word KEY=VALUE (--set gravity=moon, not --set gravity moon); "
+             "quote a VALUE with spaces: --set 'gravity=[\"earth\", \"moon\"]'\n";
+    }
+    msg += "Run the command with --help for its options.\n";
+    return msg;
+  });
 }
 
 int guarded(const std::function<int()>& body) {

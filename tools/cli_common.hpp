@@ -16,15 +16,32 @@ struct JobOptions {
   std::string config;              // CONFIG.json
   std::string out_dir;             // -o DIR
   std::vector<std::string> sets;   // --set KEY=VALUE (repeatable)
+  std::vector<std::string> unsets; // --unset KEY (repeatable), applied before the --set overrides
   bool quiet = false;              // --quiet
   bool progress = false;           // --progress (force progress output)
 };
 
-// Adds CONFIG, -o, --set, --quiet, --progress to a subcommand.
-void add_job_options(CLI::App& cmd, JobOptions& opts, const std::string& default_out);
+// Adds CONFIG, -o, --set, --unset, --quiet, --progress to a subcommand. `set_example` is a KEY=VALUE
+// that this subcommand's config accepts, shown in --help.
+void add_job_options(CLI::App& cmd, JobOptions& opts, const std::string& default_out,
+                     const std::string& set_example);
 
-// Load CONFIG.json and apply every --set in order.
+// Adds --set and --unset (repeatable) with `set_example` in their help.
+void add_override_options(CLI::App& cmd, std::vector<std::string>& sets, std::vector<std::string>& unsets,
+                          const std::string& set_example);
+
+// Apply the command line's overrides to a loaded config: every --unset, then every --set in order.
+// A relative path given to a path key (a key named medium, bed, config, path or file) is relative to
+// the working directory, where the user stands, not to the config's folder: it is made absolute here.
+void apply_command_line(nlohmann::json& root, const std::vector<std::string>& sets,
+                        const std::vector<std::string>& unsets);
+
+// Load CONFIG.json and apply the command line's overrides (apply_command_line).
 nlohmann::json load_config(const JobOptions& opts);
+
+// CLI11's own usage errors in the project's form: "error: ..." and, when `args` (the command line)
+// has a --set KEY VALUE split in two words, the KEY=VALUE hint. Install before adding subcommands.
+void install_failure_message(CLI::App& app, const std::vector<std::string>& args);
 
 // Run `body`, translating exceptions into "error: ..." on stderr and an exit
 // status: ConfigError -> 2, any other drft::Error -> 3, anything else -> 3.

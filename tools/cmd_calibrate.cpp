@@ -38,6 +38,7 @@ struct CalibrateOptions {
   std::string medium_out;  // -o: the medium file (default WORK/medium.json)
   std::string work_dir;    // --work (default out/calibrate_<name>)
   std::vector<std::string> sets;
+  std::vector<std::string> unsets;
   int threads = 0;         // 0: hardware concurrency
   bool resume = false;
   bool quiet = false;
@@ -92,12 +93,16 @@ dem::Bed build_deposit(const dem::DepositSpec& d, const dem::ContactLaw& law, co
 int run_calibrate(const CalibrateOptions& opts) {
   const auto wall_start = std::chrono::steady_clock::now();
   json root = load_json_file(opts.config);
-  for (const auto& s : opts.sets) apply_override(root, s);
+  apply_command_line(root, opts.sets, opts.unsets);
   const std::string config_dir = std::filesystem::path(opts.config).parent_path().string();
   const CalibrationSpec spec = read_calibration_spec(root, config_dir);
   const dem::ContactLaw law = dem::make_contact_law(spec.bed.contact);
   const std::string work = opts.work_dir.empty() ? "out/calibrate_" + spec.name : opts.work_dir;
   const std::string medium_path = opts.medium_out.empty() ? work + "/medium.json" : opts.medium_out;
+  if (std::filesystem::is_directory(medium_path)) {
+    throw ConfigError("-o", "-o " + medium_path + ": is a directory; drft calibrate -o names the medium FILE to "
+                            "write, e.g. -o " + (std::filesystem::path(medium_path) / "medium.json").string());
+  }
   ensure_directory(work);
   ensure_directory(work + "/runs");
   const int threads = opts.threads > 0 ? opts.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -214,18 +219,20 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "calibrate", "DEM plate intrusions -> alpha(beta, gamma) and lambda -> a medium file (docs/calibration.md)");
   cmd->add_option("CONFIG", opts->config, "Calibration config (data/configs/calibrate_*.json)")->required();
-  cmd->add_option("-o,--out", opts->medium_out, "Medium file to write (default: WORK/medium.json)");
+  cmd->add_option("-o,--out", opts->medium_out,
+                  "Medium FILE to write (default: WORK/medium.json); unlike run, map and dem, -o here names a "
+                  "file, not a directory");
   cmd->add_option("--work", opts->work_dir, "Work directory: beds, runs/, calibration.json, plots "
                                             "(default: out/calibrate_<name>)");
-  cmd->add_option("--set", opts->sets, "Override one config key: --set plate.speed_mps=0.003 (repeatable)")
-      ->allow_extra_args(false);
+  add_override_options(*cmd, opts->sets, opts->unsets, "plate.speed_mps=0.003");
   cmd->add_option("-j,--threads", opts->threads, "Threads over the independent plate runs (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", opts->resume, "Reuse beds and plate runs already in WORK with the same settings");
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress or summary output");
   cmd->add_flag("--progress", opts->progress, "Show the progress bar even when stderr is not a terminal");
   cmd->footer(
-      "Example:\n  drft calibrate data/configs/calibrate_default.json -o data/media/dem2d_default.json --resume\n"
+      "Example:\n  drft calibrate data/configs/calibrate_quick.json -o out/medium_quick.json --resume\n"
+      "  (the shipped data/media/dem2d_default.json is the output of calibrate_default.json; do not overwrite it)\n"
       "Exit status: 0 success, 2 bad usage or config (the message names the JSON path), 3 runtime failure.");
   cmd->callback([opts, &exit_code]() { exit_code = guarded([&] { return run_calibrate(*opts); }); });
 }

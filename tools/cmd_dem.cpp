@@ -267,12 +267,12 @@ int run_intrude(const JobOptions& opts) {
   return kExitOk;
 }
 
-void add_job(CLI::App& parent, const char* name, const char* help, const char* footer,
+void add_job(CLI::App& parent, const char* name, const char* help, const char* footer, const char* set_example,
              int (*body)(const JobOptions&), int& exit_code) {
   auto opts = std::make_shared<JobOptions>();
   CLI::App* cmd = parent.add_subcommand(name, help);
   cmd->footer(footer);
-  add_job_options(*cmd, *opts, std::string("out/dem_") + name);
+  add_job_options(*cmd, *opts, std::string("out/dem_") + name, set_example);
   cmd->callback([opts, body, &exit_code]() {
     const InterruptScope on_sigint;  // SIGINT/SIGTERM stop the run cleanly (interrupt.hpp)
     exit_code = guarded([&] { return body(*opts); });
@@ -287,15 +287,15 @@ void add_dem_command(CLI::App& app, int& exit_code) {
   add_job(*dem, "bed", "Deposit (or import) and settle a bed: bed file + summary.json",
           "Example:\n  drft dem bed data/configs/dem_bed.json -o out/bed\n"
           "Exit status: 0 success, 2 bad usage or config, 3 runtime failure.",
-          &run_bed, exit_code);
+          "grains.count=500", &run_bed, exit_code);
   add_job(*dem, "impact", "Launch the projectile into a bed: trajectory.csv + summary.json (+ frames)",
           "Example:\n  drft dem impact data/configs/dem_impact.json -o out/impact --set launch.froude=5\n"
           "Exit status: 0 success (any outcome), 2 bad usage or config, 3 runtime failure.",
-          &run_impact_cmd, exit_code);
+          "launch.froude=5", &run_impact_cmd, exit_code);
   add_job(*dem, "intrude", "Drive a plate or disc through a bed: force_log.csv + summary.json",
           "Example:\n  drft dem intrude data/configs/dem_intrude.json -o out/intrude\n"
           "Exit status: 0 success, 2 bad usage or config, 3 runtime failure.",
-          &run_intrude, exit_code);
+          "plate.speed_mps=0.02", &run_intrude, exit_code);
   add_dem_map_command(*dem, exit_code);
   add_dem_lammps_commands(*dem, exit_code);
 }

@@ -104,7 +104,7 @@ void add_dem_lammps_commands(CLI::App& dem, int& exit_code) {
   auto eo = std::make_shared<ExportOptions>();
   CLI::App* ex = dem.add_subcommand("export-lammps", "Write a `dem impact` case as a LAMMPS deck (data file, input "
                                                      "script, manifest, run_all.sh)");
-  add_job_options(*ex, eo->job, "out/lammps");
+  add_job_options(*ex, eo->job, "out/lammps", "launch.froude=5");
   ex->add_option("--lammps-release", eo->release,
                  "Contact-law conventions of the LAMMPS that will run it: 2021 (29 Sep 2021, Debian) or 2026")
       ->capture_default_str();

@@ -294,7 +294,7 @@ void add_dem_map_command(CLI::App& dem, int& exit_code) {
       "  mpirun -np 8 drft dem map data/configs/dem_map_bennu.json -o out/dem_map_bennu\n"
       "Exit status: 0 map written (failed cases are reported in map.csv / map.json), 2 bad usage or config, "
       "3 runtime failure, 130 interrupted (rerun with --resume).");
-  add_job_options(*cmd, opts->job, "out/dem_map");
+  add_job_options(*cmd, opts->job, "out/dem_map", "map.angle_deg.count=3");
   cmd->add_option("--threads", opts->threads, "Worker threads per process (default: hardware concurrency)")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--resume", opts->resume, "Continue from DIR/map.checkpoint left by an interrupted run");

@@ -232,7 +232,7 @@ void add_map_command(CLI::App& app, int& exit_code) {
       "  mpirun -np 4 drft map data/configs/paper_map.json -o out/paper_map\n"
       "Exit status: 0 map written (failed cases are reported in map.csv / map.json), 2 bad usage or config, "
       "3 runtime failure.");
-  add_job_options(*cmd, opts->job, "out/map");
+  add_job_options(*cmd, opts->job, "out/map", "map.froude.count=21");
   cmd->add_option("--threads", opts->threads, "Worker threads per process (default: hardware concurrency)")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--resume", opts->resume, "Continue from DIR/map.checkpoint left by an interrupted run");

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <gsl/gsl_errno.h>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "drft/common/error.hpp"
 #include "drft/common/metadata.hpp"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", drft::version_string());
   app.require_subcommand(1);
   app.fallthrough();
+  drft::cli::install_failure_message(app, std::vector<std::string>(argv, argv + argc));
   int exit_code = 0;
   // subcommands are registered here (see commands.hpp)
   drft::cli::add_run_command(app, exit_code);

@@ -26,7 +26,8 @@ AxisSpec read_axis(ConfigReader& r, const Range& range) {
 void read_froude_axis(ConfigReader& map, double radius_m, MapAxes& axes) {
   const bool has_fr = map.has("froude");
   const bool has_v = map.has("speed_mps");
-  if (has_fr && has_v) map.fail("speed_mps", "give either map.froude or map.speed_mps, not both");
+  if (has_fr && has_v) map.fail("speed_mps", "give either map.froude or map.speed_mps, not both (on the command line: --unset "
+                                           "map.froude --set map.speed_mps={...})");
   if (!has_fr && !has_v) map.fail("froude", "required: map.froude {min, max, count} or map.speed_mps {...}");
   if (has_fr) {
     ConfigReader fr = map.object("froude");

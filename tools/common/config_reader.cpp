@@ -337,6 +337,40 @@ void apply_override(Json& root, const std::string& assignment) {
   }
 }
 
+void apply_unset(Json& root, const std::string& key) {
+  if (!valid_utf8(key) ||
+      std::any_of(key.begin(), key.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
+    throw ConfigError("--unset", "--unset " + escaped(key) + ": not a key (control character or invalid UTF-8)");
+  }
+  if (key.empty() || key.find('=') != std::string::npos) {
+    throw ConfigError("--unset", "--unset " + key + ": expected a KEY without a value, e.g. --unset launch.froude");
+  }
+  Json* node = &root;
+  std::string walked;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string seg = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string parent = walked.empty() ? std::string("the top level") : "\"" + walked + "\"";
+    walked += (walked.empty() ? "" : ".") + seg;
+    if (seg.empty()) throw ConfigError("--unset", "--unset " + key + ": empty path segment");
+    if (!node->is_object() || !node->contains(seg)) {
+      std::set<std::string> there;
+      if (node->is_object()) {
+        for (auto it = node->begin(); it != node->end(); ++it) there.insert(it.key());
+      }
+      throw ConfigError(walked, "--unset " + key + ": " + parent + " has no key \"" + seg + "\"" +
+                                    (there.empty() ? std::string() : " (keys there: " + join(there) + ")"));
+    }
+    if (dot == std::string::npos) {
+      node->erase(seg);
+      return;
+    }
+    node = &(*node)[seg];
+    start = dot + 1;
+  }
+}
+
 double read_gravity(const Json& value, const std::string& path) {
   if (value.is_string()) {
     if (const auto g = gravity_preset(value.get<std::string>())) return *g;

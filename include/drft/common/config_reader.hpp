@@ -99,4 +99,8 @@ Json parse_json_text(const std::string& text, const std::string& origin);
 // are rejected later by the reader like any other typo.
 void apply_override(Json& root, const std::string& assignment);
 
+// Apply one "--unset a.b.c": remove that key (so that, e.g., launch.froude can give way to
+// launch.speed_mps). A key that is not in the config is an error naming the keys that are there.
+void apply_unset(Json& root, const std::string& key);
+
 }  // namespace drft
