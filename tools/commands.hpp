@@ -13,5 +13,6 @@ void add_dem_map_command(CLI::App& dem, int& exit_code);    // tools/cmd_dem_map
 void add_dem_lammps_commands(CLI::App& dem, int& exit_code);  // tools/cmd_dem_lammps.cpp (under `dem`)
 void add_calibrate_command(CLI::App& app, int& exit_code);  // tools/cmd_calibrate.cpp
 void add_report_command(CLI::App& app, int& exit_code);     // tools/cmd_report.cpp
+void add_plot_command(CLI::App& app, int& exit_code);       // tools/cmd_plot.cpp
 
 }  // namespace drft::cli
