@@ -25,6 +25,25 @@ nlohmann::json grid_json(const MapSpec& spec, const MapGrid& grid) {
   return g;
 }
 
+// A generic map: the axes with their units; the Fr-and-angle statistics do not apply.
+void make_generic(const MapSpec& spec, nlohmann::json& j) {
+  nlohmann::json& g = j["grid"];
+  g.erase("froude");
+  g.erase("angle_deg");
+  g["axes"] = map_axes_to_json(spec)["axes"];
+  g["row_order"] = "gravity, then axes[1] (" + spec.generic[1].key + "), then axes[0] (" + spec.generic[0].key +
+                   ", varies fastest)";
+  g["explorer_page"] = "not written: map.html and map_trajectories.json show Fr x angle maps only";
+  for (nlohmann::json& panel : j["gravities"]) {
+    panel.erase("intercepts");
+    panel.erase("centroids");
+    panel["note"] = "intercepts and centroids are for Fr x angle maps; not computed over generic axes";
+  }
+  j["cross_gravity_agreement"]["note"] =
+      "cells equal at the same axis values in every gravity panel; a Froude collapse only when every other "
+      "input is Froude-scaled (launch.froude, not launch.speed_mps)";
+}
+
 nlohmann::json counts_json(const MapGrid& grid, const MapResult& r) {
   const double cells = static_cast<double>(grid.size());
   return {{"cells", grid.size()},
@@ -60,6 +79,7 @@ nlohmann::json map_summary_json(const MapSpec& spec, const MapGrid& grid, const 
   j["counts"] = counts_json(grid, result);
   j["timings"] = timings_json(result, info);
   j["config"] = map_spec_to_json(spec);
+  if (spec.is_generic()) make_generic(spec, j);
   j["metadata"] = run_metadata();
   return j;
 }

@@ -6,6 +6,8 @@
 #include "drft/common/config_reader.hpp"
 #include "drft/common/units.hpp"
 #include "drft/solver/impact_config.hpp"
+#include "drft/solver/map_cells.hpp"
+#include "drft/solver/medium.hpp"
 
 namespace drft {
 
@@ -23,6 +25,27 @@ RefineOptions read_refine(ConfigReader& r) {
 ConfigReader sub_or_empty(ConfigReader& r, const std::string& key, const Json& empty) {
   auto o = r.optional_object(key);
   return o ? *o : ConfigReader(empty, r.path_of(key));
+}
+
+// A generic map: the cells' base config (launch and output are the cells', as in `drft run`).
+void read_cell_base(ConfigReader& r, const Json& root, const std::string& config_dir, MapSpec& spec) {
+  r.raw("launch");
+  r.raw("output");
+  spec.config_dir = config_dir;
+  spec.cell_base = root;
+  spec.cell_base.erase("map");
+  spec.cell_base.erase("gravity");
+  const Json* g = root.contains("gravity") ? &root["gravity"] : nullptr;
+  spec.gravity_values.clear();
+  if (g == nullptr) spec.gravity_values.push_back("earth");
+  else if (g->is_array()) spec.gravity_values.assign(g->begin(), g->end());
+  else spec.gravity_values.push_back(*g);
+  const bool medium_key = spec.generic[0].key.rfind("medium.", 0) == 0 || spec.generic[1].key.rfind("medium.", 0) == 0;
+  if (medium_key && !(root.contains("medium") && root["medium"].is_object())) {
+    // A medium given by name or path is inlined (its file as read) so that its fields can be set.
+    const std::string& file = spec.base.medium.source;
+    spec.cell_base["medium"] = file.empty() ? medium_to_json(spec.base.medium) : load_json_file(file);
+  }
 }
 
 }  // namespace
@@ -45,7 +68,12 @@ MapSpec read_map_config(const Json& root, const std::string& config_dir, bool fo
   spec.base.gravity_mps2 = spec.gravities_mps2.front();
 
   ConfigReader map = r.object("map");
-  read_map_axes(map, spec.base.projectile.radius_m, spec);
+  if (map.has("axes")) {
+    read_generic_axes(map, spec);
+    read_cell_base(r, root, config_dir, spec);
+  } else {
+    read_map_axes(map, spec.base.projectile.radius_m, spec);
+  }
   ConfigReader refine = sub_or_empty(map, "refine", empty);
   spec.refine = read_refine(refine);
   ConfigReader debug = sub_or_empty(map, "debug", empty);
@@ -53,6 +81,7 @@ MapSpec read_map_config(const Json& root, const std::string& config_dir, bool fo
   map.finish();
   r.finish();
   check_cell_limit(spec, force);
+  if (spec.is_generic()) check_generic_cells(spec);
   return spec;
 }
 
@@ -64,13 +93,15 @@ Json map_spec_to_json(const MapSpec& spec, bool with_debug) {
   if (with_debug) {
     map["debug"] = {{"fail_cells", spec.debug.fail_cells}, {"delay_ms", spec.debug.delay_ms}};
   }
-  return {{"gravity", gravity},
+  Json out = {{"gravity", gravity},
           {"gravity_labels", spec.gravity_labels},
           {"projectile", projectile_to_json(spec.base.projectile)},
           {"medium", medium_to_json(spec.base.medium)},
           {"solver", solver_options_to_json(spec.base.solver)},
           {"outcome", outcome_options_to_json(spec.base.outcome)},
           {"map", map}};
+  if (spec.is_generic()) out["cell_base"] = spec.cell_base;
+  return out;
 }
 
 }  // namespace drft

@@ -1,6 +1,7 @@
 // drft map CONFIG.json [-o DIR] [--threads N] [--resume] [--force] [--no-pictures] [--no-html] [--set KEY=VALUE]...
 // Behaviour maps: map.csv, map.json, map.png, map.svg, map_trajectories.json, map.html (docs/maps.md).
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,8 @@
 #include "drft/campaign/map_builder.hpp"
 #include "drft/campaign/map_checkpoint.hpp"
 #include "drft/campaign/map_paths.hpp"
+#include "drft/common/units.hpp"
+#include "drft/solver/map_cells.hpp"
 #include "drft/solver/map_evaluator.hpp"
 #include "drft/solver/map_output.hpp"
 #include "drft/solver/map_spec.hpp"
@@ -59,10 +62,23 @@ std::string panel_title(const MapSpec& spec, std::size_t g) {
   return buf;
 }
 
-std::string heading(const MapSpec& spec, const MapGrid& grid, const MapStats& stats) {
+// "55 angles x 65 Fr", "55 angles x 65 speeds", "11 launch.froude x 9 medium.lambda" (y x x).
+std::string grid_words(const MapSpec& spec, const MapGrid& grid) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "DRFT behaviour map (medium %s): %zu angles x %zu Fr per gravity%s",
-                spec.base.medium.name.c_str(), grid.n_angle(), grid.n_froude(),
+  if (spec.is_generic()) {
+    std::snprintf(buf, sizeof buf, "%zu %s x %zu %s", grid.n_angle(), spec.generic[1].key.c_str(), grid.n_froude(),
+                  spec.generic[0].key.c_str());
+  } else {
+    std::snprintf(buf, sizeof buf, "%zu angles x %zu %s", grid.n_angle(), grid.n_froude(),
+                  spec.speed_reference_gravity_mps2 > 0 ? "speeds" : "Fr");
+  }
+  return buf;
+}
+
+std::string heading(const MapSpec& spec, const MapGrid& grid, const MapStats& stats) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "DRFT behaviour map (medium %s): %s per gravity%s", spec.base.medium.name.c_str(),
+                grid_words(spec, grid).c_str(),
                 grid.n_gravity() > 1 ? ", cross-gravity agreement " : "");
   std::string h = buf;
   if (grid.n_gravity() > 1) {
@@ -74,8 +90,8 @@ std::string heading(const MapSpec& spec, const MapGrid& grid, const MapStats& st
 
 void print_summary(const MapSpec& spec, const MapGrid& grid, const MapResult& r, const MapStats& stats,
                    const MapCliOptions& o) {
-  std::printf("map: %llu cells (%zu angles x %zu Fr x %zu gravities), %s: %llu impacts solved (%.1f %% of cells",
-              static_cast<unsigned long long>(grid.size()), grid.n_angle(), grid.n_froude(), grid.n_gravity(),
+  std::printf("map: %llu cells (%s x %zu gravities), %s: %llu impacts solved (%.1f %% of cells",
+              static_cast<unsigned long long>(grid.size()), grid_words(spec, grid).c_str(), grid.n_gravity(),
               to_string(spec.refine.mode).c_str(), static_cast<unsigned long long>(r.impacts()),
               100.0 * static_cast<double>(r.impacts()) / static_cast<double>(grid.size()));
   if (r.from_checkpoint > 0) std::printf(", %llu from the checkpoint", static_cast<unsigned long long>(r.from_checkpoint));
@@ -86,13 +102,65 @@ void print_summary(const MapSpec& spec, const MapGrid& grid, const MapResult& r,
                 panel_title(spec, g).c_str(), 100 * s.fractions[0], 100 * s.fractions[1], 100 * s.fractions[2],
                 s.roll_out_to_ricochet);
   }
+  if (spec.speed_reference_gravity_mps2 > 0) {
+    std::printf("  launch speeds %.4g .. %.4g m/s at g = %.4g m/s^2 (Fr %.4g .. %.4g at every gravity; map.csv speed_mps "
+                "is each row's own)\n", spec.speed_mps.min, spec.speed_mps.max, spec.speed_reference_gravity_mps2,
+                spec.froude.min, spec.froude.max);
+  }
   if (grid.n_gravity() > 1) std::printf("  cross-gravity agreement: %.4f %% of cells\n", 100.0 * stats.agreement_all);
   if (r.failed + r.unresolved > 0) {
     std::printf("  %llu failed and %llu unresolved cases (status column of map.csv)\n",
                 static_cast<unsigned long long>(r.failed), static_cast<unsigned long long>(r.unresolved));
   }
   std::printf("  wrote %s/map.csv, map.json%s%s\n", o.job.out_dir.c_str(), o.pictures ? ", map.png, map.svg" : "",
-              o.html ? ", map_trajectories.json, map.html" : "");
+              o.html && !spec.is_generic() ? ", map_trajectories.json, map.html" : "");
+  if (o.html && spec.is_generic()) {
+    std::printf("  no explorer page (map.html) for a map over generic axes: it shows Fr x angle maps only\n");
+  }
+}
+
+// Axis labels: a generic map's keys and units; a speed axis in each panel's speeds.
+void label_axes(const MapSpec& spec, const MapGrid& grid, MapPicture& pic) {
+  if (spec.is_generic()) {
+    pic.x_label = key_label(spec.generic[0].key);
+    pic.y_label = key_label(spec.generic[1].key);
+    return;
+  }
+  if (spec.speed_reference_gravity_mps2 <= 0) return;
+  pic.x_label = "launch speed v  [m/s]";
+  for (std::size_t g = 0; g < grid.n_gravity(); ++g) {
+    std::vector<double> v;
+    for (double fr : grid.froude()) v.push_back(speed_from_froude(fr, grid.gravities()[g], spec.base.projectile.radius_m));
+    pic.x_values.push_back(std::move(v));
+  }
+}
+
+// map.csv of a generic map: the base columns from each cell's own setup (its gravity, Fr, angle,
+// speed), then a column per axis key.
+std::unique_ptr<MapCsvWriter> generic_csv(const std::string& path, const MapSpec& spec, const MapGrid& grid) {
+  const std::string extra = "," + spec.generic[0].key + "," + spec.generic[1].key;
+  return std::make_unique<MapCsvWriter>(path, spec.base.projectile.radius_m, extra,
+                                        [&grid](std::ostream& out, const MapCase& c) {
+                                          char buf[64];
+                                          std::snprintf(buf, sizeof buf, ",%.10g,%.10g", grid.froude()[c.froude_index],
+                                                        grid.angle_deg()[c.angle_index]);
+                                          out << buf;
+                                        });
+}
+
+void write_generic_row(MapCsvWriter& csv, const MapSpec& spec, const MapCase& c, const MapRow& r) {
+  MapCase cell = c;
+  double radius = std::nan("");
+  try {
+    const ImpactSpec s = generic_cell_spec(spec, c.gravity_index, c.froude, c.angle_deg);
+    cell.gravity_mps2 = s.gravity_mps2;
+    cell.froude = s.launch.froude;
+    cell.angle_deg = rad_to_deg(s.launch.angle_rad);
+    radius = s.projectile.radius_m;
+  } catch (const ConfigError&) {  // the row is failed with the reason; its launch is unknown
+    cell.froude = cell.angle_deg = std::nan("");
+  }
+  csv.row(cell, r, radius);
 }
 
 // Progress lines: one for a full map, one per refinement level for an adaptive map.
@@ -114,10 +182,14 @@ struct MapWriters {
   std::unique_ptr<MapCsvWriter> csv;
   ProgressSink progress;
 
+  const MapSpec* generic = nullptr;  // a generic map: rows written with each cell's own setup
+
   MapSinks sinks() {
     MapSinks s;
     if (csv) {
-      s.csv_row = [this](const MapCase& c, const MapRow& r) { csv->row(c, r); };
+      s.csv_row = [this](const MapCase& c, const MapRow& r) {
+        if (generic != nullptr) write_generic_row(*csv, *generic, c, r); else csv->row(c, r);
+      };
       s.finished = [this](const MapCase& c, const MapRow& r) {
         checkpoint->append(c.cell, r);
         progress.advance();
@@ -134,6 +206,7 @@ void write_final_outputs(const MapCliOptions& o, const MapSpec& spec, const MapG
   if (!o.pictures) return;
   MapPicture pic{&grid, &result.codes, {}, heading(spec, grid, stats)};
   for (std::size_t g = 0; g < grid.n_gravity(); ++g) pic.panel_titles.push_back(panel_title(spec, g));
+  label_axes(spec, grid, pic);
   write_map_png(out_path(o, "map.png"), pic);
   write_map_svg(out_path(o, "map.svg"), pic);
 }
@@ -188,13 +261,17 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   out.progress.enabled = writer && progress_enabled(o.job);
   if (writer) {
     out.checkpoint = std::make_unique<CheckpointWriter>(checkpoint_path, fingerprint, o.resume ? &resumed : nullptr);
-    out.csv = std::make_unique<MapCsvWriter>(out_path(o, "map.csv"), spec.base.projectile.radius_m);
+    out.csv = spec.is_generic() ? generic_csv(out_path(o, "map.csv"), spec, grid)
+                                : std::make_unique<MapCsvWriter>(out_path(o, "map.csv"), spec.base.projectile.radius_m);
   }
+  if (spec.is_generic()) out.generic = &spec;
+  const bool html = o.html && !spec.is_generic();  // the page shows Fr x angle maps only
   // Paths of the first gravity serve them all: the solver is Froude-exact.
   const PathPlan plan = path_plan(grid.n_angle(), grid.n_froude(), 1);
   PathStore paths;
-  const EvaluatorFactory factory =
-      with_debug_hooks(impact_evaluator_factory(spec, o.html ? &paths : nullptr, plan), spec.debug);
+  const EvaluatorFactory factory = with_debug_hooks(
+      spec.is_generic() ? generic_evaluator_factory(spec) : impact_evaluator_factory(spec, html ? &paths : nullptr, plan),
+      spec.debug);
   std::unique_ptr<CaseRunner> runner = make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads), mpi);
 
   MapBuildOptions build;
@@ -202,13 +279,13 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   build.resumed = o.resume ? &resumed : nullptr;
   const MapResult result = build_map(grid, build, *runner, out.sinks());
   if (out.progress.bar) out.progress.bar->finish();
-  if (o.html) gather_paths(o, mpi, paths, plan);
+  if (html) gather_paths(o, mpi, paths, plan);
   if (!writer) return kExitOk;
 
   const MapStats stats = compute_map_stats(grid, result.codes);
   out.csv->commit();
   write_final_outputs(o, spec, grid, result, stats, MapRunInfo{threads, static_cast<std::size_t>(mpi.size()), o.resume});
-  if (o.html) write_page(o, paths, plan);
+  if (html) write_page(o, paths, plan);
   out.checkpoint->remove();
   if (!o.job.quiet) print_summary(spec, grid, result, stats, o);
   return kExitOk;
@@ -225,11 +302,12 @@ int run_map_guarded(const MapCliOptions& o) {
 
 void add_map_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<MapCliOptions>();
-  CLI::App* cmd = app.add_subcommand("map", "Behaviour map over Fr x angle x gravities: map.csv, map.json, map.png, map.svg");
+  CLI::App* cmd = app.add_subcommand("map", "Behaviour map over Fr x angle (or any two numeric config keys) x gravities: map.csv, map.json, map.png, map.svg");
   cmd->footer(
       "Examples:\n  drft map data/configs/paper_map.json -o out/paper_map\n"
       "  drft map data/configs/paper_map.json --set map.refine.mode=adaptive --threads 2\n"
       "  mpirun -np 4 drft map data/configs/paper_map.json -o out/paper_map\n"
+      "  drft map data/configs/lambda_map.json -o out/lambda_map   (map.axes: medium.lambda x launch.froude)\n"
       "Exit status: 0 map written (failed cases are reported in map.csv / map.json), 2 bad usage or config, "
       "3 runtime failure.");
   add_job_options(*cmd, opts->job, "out/map", "map.froude.count=21");

@@ -150,6 +150,10 @@ nlohmann::json map_page_entry(const std::string& dir) {
   const std::string json_path = (fs::path(dir) / "map.json").string();
   const std::string csv_path = (fs::path(dir) / "map.csv").string();
   const nlohmann::json summary = read_json(json_path);
+  if (summary.contains("grid") && summary["grid"].is_object() && summary["grid"].contains("axes")) {
+    throw ConfigError(json_path, json_path + ": a map over generic axes (map.axes): the explorer page shows Fr x angle "
+                                             "maps only (map.png / map.svg show this one)");
+  }
   const std::vector<CsvCase> rows = read_map_csv(csv_path);
   const nlohmann::json& config = summary.contains("config") ? summary["config"] : nlohmann::json::object();
   const bool dem = summary.contains("position_agreement") || config.contains("bed");

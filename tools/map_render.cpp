@@ -123,10 +123,10 @@ void draw_panel(cairo_t* cr, const PlotRect& p, const MapPicture& pic, std::size
   cairo_set_line_width(cr, 1.2);
   cairo_rectangle(cr, p.x, p.y, p.w, p.h);
   cairo_stroke(cr);
-  draw_ticks_x(cr, p, grid.froude());
-  draw_ticks_y(cr, p, grid.angle_deg());
-  text(cr, "Froude number Fr = v / sqrt(g R)  [-]", p.x + p.w / 2, p.y + p.h + 34, 14, 0.5, 1.0);
-  text(cr, "launch angle  [deg]", p.x - 50, p.y + p.h / 2, 14, 0.5, 0.0, true);
+  draw_ticks_x(cr, p, g < pic.x_values.size() ? pic.x_values[g] : grid.froude());
+  draw_ticks_y(cr, p, pic.y_values.empty() ? grid.angle_deg() : pic.y_values);
+  text(cr, pic.x_label, p.x + p.w / 2, p.y + p.h + 34, 14, 0.5, 1.0);
+  text(cr, pic.y_label, p.x - 50, p.y + p.h / 2, 14, 0.5, 0.0, true);
   if (g < pic.panel_titles.size()) text(cr, pic.panel_titles[g], p.x + p.w / 2, p.y - 12, 16, 0.5, 0.0);
 }
 

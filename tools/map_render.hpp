@@ -16,6 +16,12 @@ struct MapPicture {
   const std::vector<CellCode>* codes = nullptr;
   std::vector<std::string> panel_titles;  // one per gravity
   std::string heading;
+  std::string x_label = "Froude number Fr = v / sqrt(g R)  [-]";
+  std::string y_label = "launch angle  [deg]";
+  // The values the ticks show, one per grid column of each panel (a speed axis: each panel's
+  // speeds) and per grid row; empty: the grid's Fr and angle values.
+  std::vector<std::vector<double>> x_values{};
+  std::vector<double> y_values{};
 };
 
 struct PlotRect {

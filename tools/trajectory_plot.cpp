@@ -136,6 +136,8 @@ void draw_series(cairo_t* cr, const TrajectoryPanel& p, const Frame& f, std::siz
   series_colour(k, r, g, bl);
   cairo_set_source_rgb(cr, r, g, bl);
   cairo_set_line_width(cr, k == 0 ? 2.5 : 1.5);
+  const double dash[] = {6.0 + 2.0 * static_cast<double>(k % 3), 4.0};  // paths on top of each other stay visible
+  cairo_set_dash(cr, dash, k == 0 ? 0 : 2, 0.0);
   for (std::size_t i = 0; i < u.size() && i < z.size(); ++i) {
     if (i == 0) cairo_move_to(cr, f.px(u[i]), f.pz(z[i])); else cairo_line_to(cr, f.px(u[i]), f.pz(z[i]));
   }
@@ -148,6 +150,7 @@ void draw_series(cairo_t* cr, const TrajectoryPanel& p, const Frame& f, std::siz
   cairo_move_to(cr, f.x0 + 8, ly - 4);
   cairo_line_to(cr, f.x0 + 26, ly - 4);
   cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
   text(cr, s.label, f.x0 + 32, ly, 13, 0.0);
 }
 

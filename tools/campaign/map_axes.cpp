@@ -43,7 +43,67 @@ void read_froude_axis(ConfigReader& map, double radius_m, MapAxes& axes) {
   axes.froude = {froude(axes.speed_mps.min, g, radius_m), froude(axes.speed_mps.max, g, radius_m), axes.speed_mps.count};
 }
 
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+GenericAxis read_generic_axis(const Json& value, const std::string& path) {
+  ConfigReader r(value, path);
+  GenericAxis a;
+  a.key = r.require_string("key");
+  if (a.key.empty() || a.key.front() == '.' || a.key.back() == '.' || a.key.find("..") != std::string::npos) {
+    r.fail("key", "must be a dotted config key such as \"medium.lambda\"");
+  }
+  if (a.key == "map" || a.key.rfind("map.", 0) == 0) r.fail("key", "must be a key of the cell config, not of map");
+  if (a.key == "gravity" || a.key.rfind("gravity.", 0) == 0) {
+    r.fail("key", "gravity is the map's panels: list the gravities in \"gravity\" instead");
+  }
+  a.range = read_axis(r, Range::any());
+  return a;
+}
+
 }  // namespace
+
+std::string key_unit(const std::string& key) {
+  const std::string name = key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1);
+  if (name == "froude") return "-";
+  if (name == "gravity" || ends_with(name, "_mps2")) return "m/s^2";
+  static const std::pair<const char*, const char*> kSuffixes[] = {
+      {"_mps", "m/s"}, {"_kgpm3", "kg/m^3"}, {"_kgpm", "kg/m"}, {"_deg", "deg"}, {"_radps", "rad/s"},
+      {"_rad", "rad"}, {"_m", "m"}, {"_s", "s"}, {"_ms", "ms"}};
+  for (const auto& [suffix, unit] : kSuffixes) {
+    if (ends_with(name, suffix)) return unit;
+  }
+  return "";
+}
+
+std::string key_label(const std::string& key) {
+  const std::string unit = key_unit(key);
+  return unit.empty() ? key : key + "  [" + unit + "]";
+}
+
+void read_generic_axes(ConfigReader& map, MapAxes& axes) {
+  for (const char* classic : {"froude", "speed_mps", "angle_deg"}) {
+    if (map.has(classic)) {
+      map.fail(classic, "give either map.axes or map.froude / map.speed_mps with map.angle_deg, not both");
+    }
+  }
+  const Json* list = map.raw("axes");
+  const std::string path = map.path_of("axes");
+  if (!list->is_array() || list->size() != 2) {
+    throw ConfigError(path, path + " = " + json_brief(*list) +
+                                ": must be a list of two axes [{\"key\", \"min\", \"max\", \"count\"}, {...}] (x, then y)");
+  }
+  axes.generic.clear();
+  for (std::size_t k = 0; k < 2; ++k) {
+    axes.generic.push_back(read_generic_axis((*list)[k], path + "[" + std::to_string(k) + "]"));
+  }
+  if (axes.generic[0].key == axes.generic[1].key) {
+    throw ConfigError(path + "[1].key", path + "[1].key = \"" + axes.generic[1].key + "\": the two axes need different keys");
+  }
+  axes.froude = axes.generic[0].range;
+  axes.angle_deg = axes.generic[1].range;
+}
 
 void read_map_gravities(const Json* value, MapAxes& axes) {
   axes.gravities_mps2.clear();
@@ -101,8 +161,13 @@ void check_cell_limit(const MapAxes& axes, bool force) {
                        static_cast<double>(axes.gravities_mps2.size());
   if (cells <= kMaxCellsWithoutForce || (force && cells <= kMaxCells)) return;
   std::ostringstream msg;
-  msg << "map.angle_deg.count x map." << (axes.speed_reference_gravity_mps2 > 0 ? "speed_mps" : "froude")
-      << ".count x gravity = " << axes.angle_deg.count << " x " << axes.froude.count << " x "
+  if (axes.is_generic()) {
+    msg << "map.axes[1].count x map.axes[0].count x gravity = ";
+  } else {
+    msg << "map.angle_deg.count x map." << (axes.speed_reference_gravity_mps2 > 0 ? "speed_mps" : "froude")
+        << ".count x gravity = ";
+  }
+  msg << axes.angle_deg.count << " x " << axes.froude.count << " x "
       << axes.gravities_mps2.size() << " = " << cells << " cells: ";
   if (cells <= kMaxCells) {
     msg << "more than 1e7 cells needs --force";
@@ -120,6 +185,16 @@ MapGrid map_grid(const MapAxes& axes) {
 Json axis_to_json(const AxisSpec& a) { return {{"min", a.min}, {"max", a.max}, {"count", a.count}}; }
 
 Json map_axes_to_json(const MapAxes& axes) {
+  if (axes.is_generic()) {
+    Json list = Json::array();
+    for (const GenericAxis& a : axes.generic) {
+      Json j = axis_to_json(a.range);
+      j["key"] = a.key;
+      j["unit"] = key_unit(a.key);
+      list.push_back(j);
+    }
+    return {{"axes", list}};
+  }
   Json map = {{"froude", axis_to_json(axes.froude)}, {"angle_deg", axis_to_json(axes.angle_deg)}};
   if (axes.speed_reference_gravity_mps2 > 0) {
     Json v = axis_to_json(axes.speed_mps);

@@ -8,9 +8,9 @@ MapCsvWriter::MapCsvWriter(const std::string& path, double radius_m, const std::
   file_.stream() << map_csv_header() << extra_header << ',' << map_csv_tail_header() << '\n';
 }
 
-void MapCsvWriter::row(const MapCase& c, const MapRow& r) {
+void MapCsvWriter::row(const MapCase& c, const MapRow& r, double radius_m) {
   std::ostream& out = file_.stream();
-  write_csv_fields(out, c, radius_m_, r);
+  write_csv_fields(out, c, radius_m, r);
   if (extra_) extra_(out, c);
   out << ',';
   write_csv_tail(out, r);

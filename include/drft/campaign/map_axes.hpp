@@ -6,6 +6,8 @@
 //   "gravity": "earth" | 1.62 | ["earth", "moon", ...]
 //   "map": { "froude": {min, max, count} | "speed_mps": {min, max, count, reference_gravity},
 //            "angle_deg": {min, max, count}, "debug": {...} }
+// or, for `drft map` only, any two numeric config keys (generic axes, docs/maps.md):
+//   "map": { "axes": [{"key": "medium.lambda", min, max, count}, {"key": "launch.froude", ...}], ... }
 #pragma once
 
 #include <string>
@@ -19,6 +21,18 @@
 
 namespace drft {
 
+// One axis of a generic map: a numeric config key and its values.
+struct GenericAxis {
+  std::string key;  // dotted config path, e.g. "medium.lambda"
+  AxisSpec range;
+};
+
+// The unit of a config key from its name: *_m -> "m", *_deg -> "deg", *_mps -> "m/s", *_mps2 and
+// gravity -> "m/s^2", *_kgpm3 -> "kg/m^3", *_s -> "s", froude -> "-", else "" (none known).
+std::string key_unit(const std::string& key);
+// "medium.lambda", "projectile.radius_m  [m]": the key and its unit, for axis labels.
+std::string key_label(const std::string& key);
+
 struct MapAxes {
   std::vector<double> gravities_mps2;       // one map panel per entry [m/s^2]
   std::vector<std::string> gravity_labels;  // preset name or "" for a number
@@ -28,12 +42,19 @@ struct MapAxes {
   // converted to Fr with it, so every gravity maps the same Fr grid (0 when given as froude).
   double speed_reference_gravity_mps2 = 0;
   AxisSpec speed_mps;                       // as given (only when speed_reference_gravity_mps2 > 0)
+  // A generic map (map.axes): generic[0] is the x axis (held in `froude`), generic[1] the y axis
+  // (held in `angle_deg`); the grid's "Fr" and "angle" slots then hold these keys' values.
+  std::vector<GenericAxis> generic;
+  bool is_generic() const { return !generic.empty(); }
 };
 
 // `gravity` (absent: Earth) into axes.gravities_mps2 / gravity_labels.
 void read_map_gravities(const Json* gravity, MapAxes& axes);
 // map.froude | map.speed_mps (converted with the projectile radius) and map.angle_deg.
 void read_map_axes(ConfigReader& map, double radius_m, MapAxes& axes);
+// map.axes: two {key, min, max, count} objects (drft map only). Sets axes.generic and, for the grid,
+// axes.froude (x) and axes.angle_deg (y). The keys are checked by building cells (map_spec.cpp).
+void read_generic_axes(ConfigReader& map, MapAxes& axes);
 // map.debug (test-only hooks).
 MapDebugOptions read_map_debug(ConfigReader& debug);
 
@@ -45,7 +66,8 @@ void check_cell_limit(const MapAxes& axes, bool force);
 
 MapGrid map_grid(const MapAxes& axes);
 
-// The axes as echoed in map.json ("froude", "angle_deg", and "speed_mps" when given so).
+// The axes as echoed in map.json ("froude", "angle_deg", and "speed_mps" when given so; "axes" with
+// each key's unit for a generic map).
 Json map_axes_to_json(const MapAxes& axes);
 Json axis_to_json(const AxisSpec& axis);
 

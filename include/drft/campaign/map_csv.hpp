@@ -21,7 +21,9 @@ class MapCsvWriter {
   // `extra_header` is ",name,name" (empty: no added columns).
   MapCsvWriter(const std::string& path, double radius_m, const std::string& extra_header = "",
                CsvExtraFields extra = {});
-  void row(const MapCase& c, const MapRow& r);
+  void row(const MapCase& c, const MapRow& r) { row(c, r, radius_m_); }
+  // With the case's own radius (a generic map's cells may differ in it).
+  void row(const MapCase& c, const MapRow& r, double radius_m);
   void commit() { file_.commit(); }
 
  private:

@@ -19,6 +19,11 @@ struct MapSpec : MapAxes {
   RefineOptions refine;
   MapDebugOptions debug;
   ImpactSpec base;                      // projectile, medium, solver, outcome (launch unused)
+  // A generic map (map.axes): every cell's config is cell_base (the config without map and
+  // gravity) with gravity = gravity_values[panel] and the two axis keys set (map_cells.hpp).
+  nlohmann::json cell_base;
+  std::vector<nlohmann::json> gravity_values;  // each panel's gravity as given ("moon", 3.7)
+  std::string config_dir;                      // resolves a relative medium path of a cell
 };
 
 // Read a whole `drft map` config. `force` lifts the 1e7-cell limit. Errors are ConfigError naming the path.
