@@ -24,6 +24,9 @@ print(f"  {sys.argv[2]:6s} g={s['inputs']['gravity_mps2']:<9g} v0={s['inputs']['
 PY
 done
 echo "  files: $out/paper_example_*/summary.json and trajectory.csv"
+"$drft" plot "$out/paper_example_earth" "$out/paper_example_moon" "$out/paper_example_bennu" \
+  -o "$out/paper_example_collapse.png" --quiet
+echo "  the three trajectories overlaid in Froude-scaled space: $out/paper_example_collapse.png"
 
 if "$drft" map --help >/dev/null 2>&1 && [ -f data/configs/paper_map.json ]; then
   echo
