@@ -95,7 +95,7 @@ std::string tick_label(double v) {
 void draw_ticks(cairo_t* cr, const Frame& f) {
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1.0);
-  const double u_hi = std::min(f.b.uhi, f.b.ulo + kPanelW / f.su), z_hi = std::min(f.b.zhi, f.b.zlo + kPanelH / f.sz);
+  const double u_hi = f.b.ulo + kPanelW / f.su, z_hi = f.b.zlo + kPanelH / f.sz;  // the visible extent
   const double us = nice_step(u_hi - f.b.ulo), zs = nice_step(z_hi - f.b.zlo);
   for (double u = std::ceil(f.b.ulo / us) * us; u <= u_hi; u += us) {
     cairo_move_to(cr, f.px(u), f.y0 + kPanelH);
