@@ -2,6 +2,7 @@
 
 #include "drft/dem/dem_map.hpp"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "drft/common/config_reader.hpp"
@@ -135,7 +136,9 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
   res["seed"] = d.seed;
   if (auto g = root.optional_object("grains")) {
     d.grain_count = static_cast<int>(g->integer("count", d.grain_count, 1, 10000000));
-    d.mean_diameter_m = g->number("mean_diameter_m", d.mean_diameter_m, Range::open(0.0, 10.0, "m"));
+    // Checked before the box that depends on it: a diameter in millimetres typed as metres (2.4 for
+    // 2.4 mm) must be named as the diameter's error, not as a box too narrow for it.
+    d.mean_diameter_m = g->number("mean_diameter_m", d.mean_diameter_m, Range::open_closed(0.0, 1.0, "m"));
     d.polydispersity = g->number("polydispersity", d.polydispersity, {0.0, 0.9, false, false, ""});
     d.density_kgpm3 = g->number("density_kgpm3", d.density_kgpm3, Range::open(0.0, 1e6, "kg/m^3"));
     d.mass_model = parse_mass_model(g->choice("mass_model", "slab", {"slab", "disc", "sphere"}));
@@ -157,8 +160,10 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
     b->finish();
   }
   if (d.width_m < 4.0 * d.mean_diameter_m * (1.0 + d.polydispersity)) {
-    throw ConfigError("box.width_m", "box.width_m = " + std::to_string(d.width_m) +
-                                         ": must be at least 4 grain diameters");
+    char rule[160];
+    std::snprintf(rule, sizeof rule, ": must be at least 4 largest grain diameters, 4 x %.4g m x (1 + %.3g) = %.4g m",
+                  d.mean_diameter_m, d.polydispersity, 4.0 * d.mean_diameter_m * (1.0 + d.polydispersity));
+    throw ConfigError("box.width_m", "box.width_m = " + json_brief(Json(d.width_m)) + rule);
   }
   res["box"] = {{"width_m", d.width_m}};
   if (auto s = root.optional_object("settle")) d.settle = read_settle(*s, d.settle);

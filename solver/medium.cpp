@@ -1,7 +1,10 @@
 #include "drft/solver/medium.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "drft/common/config_reader.hpp"
 #include "drft/common/units.hpp"
@@ -122,6 +125,31 @@ Medium load_medium_file(const std::string& file) {
   }
 }
 
+namespace {
+
+// The project's data folder (DRFT_DATA_DIR in the environment, else the build's source tree).
+std::filesystem::path data_dir() {
+  const char* env = std::getenv("DRFT_DATA_DIR");
+  return env ? std::filesystem::path(env) : std::filesystem::path(DRFT_DEFAULT_DATA_DIR);
+}
+
+// "; media in DIR: a, b, c" (the names a config may give), or "" when the folder cannot be listed.
+std::string shipped_media_list() {
+  std::error_code ec;
+  const std::filesystem::path dir = data_dir() / "media";
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  }
+  if (ec || names.empty()) return "";
+  std::sort(names.begin(), names.end());
+  std::string out = "; media in " + dir.lexically_normal().string() + ":";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : " ") + names[i];
+  return out;
+}
+
+}  // namespace
+
 Medium resolve_medium(const Json& value, const std::string& json_path, const std::string& config_dir) {
   namespace fs = std::filesystem;
   if (value.is_object()) {
@@ -142,9 +170,7 @@ Medium resolve_medium(const Json& value, const std::string& json_path, const std
     candidates.push_back(p);
     candidates.push_back(fs::path(config_dir) / ".." / "media" / p);
     candidates.push_back(fs::path(config_dir) / ".." / "media" / (name + ".json"));
-    // The project's data folder (DRFT_DATA_DIR in the environment, else the build's source tree).
-    const char* env = std::getenv("DRFT_DATA_DIR");
-    const fs::path data = env ? fs::path(env) : fs::path(DRFT_DEFAULT_DATA_DIR);
+    const fs::path data = data_dir();
     candidates.push_back(data / "media" / p);
     candidates.push_back(data / "media" / (name + ".json"));
   }
@@ -154,7 +180,7 @@ Medium resolve_medium(const Json& value, const std::string& json_path, const std
   }
   throw ConfigError(json_path, json_path + " = \"" + name + "\": medium file not found (looked relative to " +
                                    (config_dir.empty() ? std::string(".") : config_dir) +
-                                   ", the working directory and data/media)");
+                                   ", the working directory and data/media)" + shipped_media_list());
 }
 
 Json medium_to_json(const Medium& m) {

@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "config_kind.hpp"
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
 #include "drft/common/interrupt.hpp"
@@ -104,6 +105,16 @@ int guarded(const std::function<int()>& body) {
     std::fprintf(stderr, "error: internal: %s\n", e.what());
     return kExitRuntime;
   }
+}
+
+int guarded_job(const std::string& config_file, const std::string& command, const std::function<int()>& body) {
+  return guarded([&] {
+    try {
+      return body();
+    } catch (const ConfigError& e) {
+      throw ConfigError(e.path(), e.what() + wrong_command_hint(config_file, command));
+    }
+  });
 }
 
 bool progress_enabled(const JobOptions& opts) {

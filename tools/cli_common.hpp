@@ -47,6 +47,10 @@ void install_failure_message(CLI::App& app, const std::vector<std::string>& args
 // status: ConfigError -> 2, any other drft::Error -> 3, anything else -> 3.
 int guarded(const std::function<int()>& body);
 
+// guarded() for a command that reads `config_file`: a ConfigError's message gains a hint when the file
+// looks like a config of another command (config_kind.hpp), e.g. a map config given to drft run.
+int guarded_job(const std::string& config_file, const std::string& command, const std::function<int()>& body);
+
 // Progress is shown when stderr is a terminal or --progress was given, never with --quiet.
 bool progress_enabled(const JobOptions& opts);
 

@@ -234,7 +234,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
       "Example:\n  drft calibrate data/configs/calibrate_quick.json -o out/medium_quick.json --resume\n"
       "  (the shipped data/media/dem2d_default.json is the output of calibrate_default.json; do not overwrite it)\n"
       "Exit status: 0 success, 2 bad usage or config (the message names the JSON path), 3 runtime failure.");
-  cmd->callback([opts, &exit_code]() { exit_code = guarded([&] { return run_calibrate(*opts); }); });
+  cmd->callback([opts, &exit_code]() { exit_code = guarded_job(opts->config, "calibrate", [&] { return run_calibrate(*opts); }); });
 }
 
 }  // namespace drft::cli

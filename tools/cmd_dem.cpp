@@ -26,19 +26,20 @@ namespace {
 
 using namespace drft::dem;
 
-constexpr std::size_t kProgressTicks = 1000;
-
 std::string config_dir(const JobOptions& o) { return std::filesystem::path(o.config).parent_path().string(); }
 
-// A ProgressFn drawing a Progress bar over a known bound. The DEM loops call it every
-// 1000 steps (or settle check), so it is also where SIGINT/SIGTERM stops them (interrupt.hpp).
-void progress_tick(Progress& bar, double done, double total) {
-  throw_if_interrupted("DEM run stopped; no summary written");
-  if (total > 0.0) bar.update(static_cast<std::size_t>(std::min(1.0, done / total) * kProgressTicks));
-}
+// DEM runs report simulated time against a limit they usually stop well before (settle, relax, impact),
+// or an intruder's travel against its total.
+ProgressQuantity sim_time() { return {"sim time", "s", true}; }
+ProgressQuantity travel() { return {"travel", "m", false}; }
 
+// A ProgressFn drawing a Progress line. The DEM loops call it every 1000 steps (or settle check), so it
+// is also where SIGINT/SIGTERM stops them (interrupt.hpp).
 ProgressFn progress_fn(Progress& bar) {
-  return [&bar](double done, double total) { progress_tick(bar, done, total); };
+  return [&bar](double done, double total) {
+    throw_if_interrupted("DEM run stopped; no summary written");
+    bar.update_quantity(done, total);
+  };
 }
 
 FrameWriter frame_writer(const std::string& out, const OutputSpec& o) {
@@ -58,7 +59,7 @@ void maybe_regravitate(Bed& bed, const ContactLaw& law, const std::optional<doub
                        const JobOptions& opts, nlohmann::json& summary) {
   if (!g || *g == bed.gravity_mps2) return;
   const TimeStepChoice ts = choose_time_step(law, bed.grains, 0.1, 0.0);
-  Progress bar("relax", kProgressTicks, progress_enabled(opts));
+  Progress bar("relax", sim_time(), progress_enabled(opts));
   const SettleReport rep = regravitate_bed(bed, law, *g, relax, ts.dt_s, progress_fn(bar));
   bar.finish();
   summary["regravitate"] = settle_json(rep);
@@ -142,8 +143,8 @@ int run_bed(const JobOptions& opts) {
   nlohmann::json summary = {{"command", "dem bed"}};
   std::unique_ptr<Progress> bar;
   const BedJobResult made = run_bed_job(job, law, [&](const char* phase, double done, double total) {
-    if (!bar || bar->label() != phase) bar = std::make_unique<Progress>(phase, kProgressTicks, progress_enabled(opts));
-    progress_tick(*bar, done, total);
+    if (!bar || bar->label() != phase) bar = std::make_unique<Progress>(phase, sim_time(), progress_enabled(opts));
+    progress_fn(*bar)(done, total);
   });
   if (bar) bar->finish();
   const Bed& bed = made.bed;
@@ -177,7 +178,9 @@ int run_bed(const JobOptions& opts) {
                     {"wall_contacts", bed.contacts.walls.size()}};
   summary["config"] = job.resolved;
   summary["metadata"] = run_metadata();
-  if (job.output.frames != FrameFormat::None) {
+  // dem bed writes no frames while settling; a positive output.frame_every_s asks for the settled bed's
+  // frame, and 0 (the default) writes none, as in dem impact and dem intrude.
+  if (frame_every(job.output) > 0.0) {
     FrameWriter fw = frame_writer(opts.out_dir, job.output);
     fw.write(make_simulation(bed, law, rep.dt_s));
   }
@@ -201,7 +204,7 @@ int run_impact_cmd(const JobOptions& opts) {
     check_impact_preconditions(b, law, job.impact);
     check_dem_work(impact_work(b, law, job, job.gravity_mps2.value_or(b.gravity_mps2)), job.output.limits);
   });
-  Progress bar("impact", kProgressTicks, progress_enabled(opts));
+  Progress bar("impact", sim_time(), progress_enabled(opts));
   cb.progress = progress_fn(bar);
   const ImpactResult r = run_impact(bed, law, job.impact, cb);
   bar.finish();
@@ -236,7 +239,7 @@ int run_intrude(const JobOptions& opts) {
   IntrusionCallbacks cb;
   const Bed bed = prepare_run(job, law, opts, summary, fw, cb,
                               [&](const Bed& b) { check_dem_work(intrude_work(b, law, job), job.output.limits); });
-  Progress bar("intrude", kProgressTicks, progress_enabled(opts));
+  Progress bar("intrude", travel(), progress_enabled(opts));
   cb.progress = progress_fn(bar);
   const IntrusionResult r = job.plate ? run_plate_intrusion(bed, law, job.plate_spec, cb)
                                       : run_disc_intrusion(bed, law, job.disc_spec, cb);
@@ -273,9 +276,9 @@ void add_job(CLI::App& parent, const char* name, const char* help, const char* f
   CLI::App* cmd = parent.add_subcommand(name, help);
   cmd->footer(footer);
   add_job_options(*cmd, *opts, std::string("out/dem_") + name, set_example);
-  cmd->callback([opts, body, &exit_code]() {
+  cmd->callback([opts, body, name, &exit_code]() {
     const InterruptScope on_sigint;  // SIGINT/SIGTERM stop the run cleanly (interrupt.hpp)
-    exit_code = guarded([&] { return body(*opts); });
+    exit_code = guarded_job(opts->config, std::string("dem ") + name, [&] { return body(*opts); });
   });
 }
 

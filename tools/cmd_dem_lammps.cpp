@@ -113,7 +113,7 @@ void add_dem_lammps_commands(CLI::App& dem, int& exit_code) {
   ex->footer("Example:\n  drft dem export-lammps data/configs/dem_impact.json -o out/lammps\n"
              "  NP=2 out/lammps/run_all.sh && drft dem classify-lammps out/lammps\n"
              "Exit status: 0 success, 2 bad usage, bad config or an option with no LAMMPS equivalent.");
-  ex->callback([eo, &exit_code]() { exit_code = guarded([&] { return run_export(*eo); }); });
+  ex->callback([eo, &exit_code]() { exit_code = guarded_job(eo->job.config, "dem export-lammps", [&] { return run_export(*eo); }); });
 
   auto co = std::make_shared<ClassifyOptions>();
   CLI::App* cl = dem.add_subcommand("classify-lammps", "Judge a LAMMPS run of an exported deck by drft's outcome "

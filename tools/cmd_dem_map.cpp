@@ -202,8 +202,10 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
   std::unique_ptr<Progress> bed_bar;
   const PhaseProgressFn bed_progress = [&](const char* phase, double done, double total) {
     throw_if_interrupted("DEM map stopped while preparing the beds");
-    if (!bed_bar || bed_bar->label() != phase) bed_bar = std::make_unique<Progress>(phase, 1000, show);
-    if (total > 0) bed_bar->update(static_cast<std::size_t>(std::min(1.0, done / total) * 1000));
+    if (!bed_bar || bed_bar->label() != phase) {
+      bed_bar = std::make_unique<Progress>(phase, ProgressQuantity{"sim time", "s", true}, show);
+    }
+    bed_bar->update_quantity(done, total);
   };
   GravityBeds beds;
   if (writer) beds = prepare_gravity_beds(spec, out_path(o, "beds"), warnings, bed_progress);
@@ -304,7 +306,7 @@ void add_dem_map_command(CLI::App& dem, int& exit_code) {
   cmd->callback([opts, &exit_code]() {
     const InterruptScope on_sigint;
     MpiSession mpi;
-    exit_code = guarded([&] { return run_dem_map(*opts, mpi); });
+    exit_code = guarded_job(opts->job.config, "dem map", [&] { return run_dem_map(*opts, mpi); });
     if (exit_code != kExitOk && mpi.active()) mpi.abort(exit_code);
   });
 }

@@ -216,7 +216,7 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
 
 int run_map_guarded(const MapCliOptions& o) {
   MpiSession mpi;
-  const int code = guarded([&] { return run_map(o, mpi); });
+  const int code = guarded_job(o.job.config, "map", [&] { return run_map(o, mpi); });
   if (code != kExitOk && mpi.active()) mpi.abort(code);
   return code;
 }

@@ -44,7 +44,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "Example:\n  drft run data/configs/paper_example.json -o out/example --set gravity=moon\n"
       "Exit status: 0 solved (any outcome), 2 bad usage or config, 3 solver failure.");
   add_job_options(*cmd, *opts, "out/run", "launch.angle_deg=30");
-  cmd->callback([opts, &exit_code]() { exit_code = guarded([&] { return run_once(*opts); }); });
+  cmd->callback([opts, &exit_code]() { exit_code = guarded_job(opts->config, "run", [&] { return run_once(*opts); }); });
 }
 
 }  // namespace drft::cli

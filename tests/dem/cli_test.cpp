@@ -33,9 +33,10 @@ TEST(DemCli, BedImpactIntrudeEndToEnd) {
   const fs::path out = fs::temp_directory_path() / ("drft_dem_cli_" + std::to_string(::getpid()));
   fs::remove_all(out);
   CliRun r = drft("dem bed " + cfg("dem_bed.json") + " -o " + (out / "bed").string() +
-               " --set grains.count=300 --set box.width_m=0.06 -q");
+               " --set grains.count=300 --set box.width_m=0.06 --set output.frame_every_s=0 -q");
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "bed" / "bed.bed"));
+  EXPECT_FALSE(fs::exists(out / "bed" / "frames")) << "frame_every_s 0 means no frames";
   const auto summary = nlohmann::json::parse(std::ifstream(out / "bed" / "summary.json"));
   EXPECT_EQ(summary["bed"]["grains"], 300);
   EXPECT_TRUE(summary.contains("metadata"));
@@ -58,6 +59,20 @@ TEST(DemCli, BedImpactIntrudeEndToEnd) {
            " --set plate.travel_m=0.004 --set plate.speed_mps=0.1 -q");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(first_line(out / "intrude" / "force_log.csv").rfind("t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm", 0), 0u);
+  fs::remove_all(out);
+}
+
+// dem bed writes no frames while settling; a positive frame_every_s (dem_bed.json has 1 s) asks for the
+// settled bed's frame, in both formats.
+TEST(DemCli, BedFrameOnlyWhenAsked) {
+  const fs::path out = fs::temp_directory_path() / ("drft_dem_cli_frame_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const CliRun r = drft("dem bed " + cfg("dem_bed.json") + " -o " + out.string() +
+                        " --set grains.count=40 --set box.width_m=0.03 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_000000.dump"));
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_000000.vtk"));
+  EXPECT_FALSE(fs::exists(out / "frames" / "frame_000001.dump"));
   fs::remove_all(out);
 }
 

@@ -42,7 +42,12 @@ std::string join(const std::set<std::string>& items) {
   return out;
 }
 
-std::string type_name(const Json& v) { return v.type_name(); }
+// "a string", "an array", "an object", "null", ... for "must be a number, not ..." messages.
+std::string type_name(const Json& v) {
+  const std::string t = v.type_name();
+  if (v.is_null()) return t;
+  return (t == "array" || t == "object" ? "an " : "a ") + t;
+}
 
 }  // namespace
 
@@ -106,7 +111,7 @@ void ConfigReader::fail(const std::string& key, const std::string& rule) const {
 
 double ConfigReader::check_number(const Json& value, const std::string& path, const Range& range) {
   if (!value.is_number()) {
-    throw ConfigError(path, path + " = " + json_brief(value) + ": must be a number, not a " +
+    throw ConfigError(path, path + " = " + json_brief(value) + ": must be a number, not " +
                                 type_name(value) + (range.unit.empty() ? "" : " [" + range.unit + "]"));
   }
   const double v = value.get<double>();
@@ -158,7 +163,7 @@ bool ConfigReader::boolean(const std::string& key, bool fallback) {
   known_.insert(key);
   if (!json_->contains(key)) return fallback;
   const Json& v = json_->at(key);
-  if (!v.is_boolean()) fail(key, "must be true or false, not a " + type_name(v));
+  if (!v.is_boolean()) fail(key, "must be true or false, not " + type_name(v));
   return v.get<bool>();
 }
 
@@ -166,7 +171,7 @@ std::string ConfigReader::string(const std::string& key, const std::string& fall
   known_.insert(key);
   if (!json_->contains(key)) return fallback;
   const Json& v = json_->at(key);
-  if (!v.is_string()) fail(key, "must be a string, not a " + type_name(v));
+  if (!v.is_string()) fail(key, "must be a string, not " + type_name(v));
   return v.get<std::string>();
 }
 
