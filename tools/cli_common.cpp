@@ -33,6 +33,8 @@ void add_job_options(CLI::App& cmd, JobOptions& opts, const std::string& default
   add_override_options(cmd, opts.sets, opts.unsets, set_example);
   cmd.add_flag("-q,--quiet", opts.quiet, "No progress or summary lines on stderr/stdout");
   cmd.add_flag("--progress", opts.progress, "Show progress even when stderr is not a terminal");
+  cmd.add_flag("--dry-run", opts.dry_run,
+               "Read and check the config and the files it names, say what would run, run and write nothing");
 }
 
 namespace {
@@ -89,6 +91,9 @@ void install_failure_message(CLI::App& app, const std::vector<std::string>& args
 int guarded(const std::function<int()>& body) {
   try {
     return body();
+  } catch (const DryRunComplete& d) {
+    std::printf("config OK: %s (--dry-run: nothing run, nothing written)\n", d.what.c_str());
+    return kExitOk;
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitUsage;

@@ -19,7 +19,20 @@ struct JobOptions {
   std::vector<std::string> unsets; // --unset KEY (repeatable), applied before the --set overrides
   bool quiet = false;              // --quiet
   bool progress = false;           // --progress (force progress output)
+  bool dry_run = false;            // --dry-run: check the config and the files it names, run nothing
 };
+
+// Thrown at a command's dry-run point (after the config and the files it names were read and checked,
+// before anything is run or written); guarded() reports it and exits 0.
+struct DryRunComplete {
+  std::string what;  // what would have run, e.g. "1 impact (Fr 24.87, 45 deg, g 9.81 m/s^2)"
+};
+
+// The dry-run point of a command: throws DryRunComplete{what()} when --dry-run was given.
+template <class What>
+void dry_run_point(bool dry_run, const What& what) {
+  if (dry_run) throw DryRunComplete{what()};
+}
 
 // Adds CONFIG, -o, --set, --unset, --quiet, --progress to a subcommand. `set_example` is a KEY=VALUE
 // that this subcommand's config accepts, shown in --help.

@@ -39,6 +39,7 @@ struct CalibrateOptions {
   std::string work_dir;    // --work (default out/calibrate_<name>)
   std::vector<std::string> sets;
   std::vector<std::string> unsets;
+  bool dry_run = false;
   int threads = 0;         // 0: hardware concurrency
   bool resume = false;
   bool quiet = false;
@@ -96,6 +97,7 @@ int run_calibrate(const CalibrateOptions& opts) {
   apply_command_line(root, opts.sets, opts.unsets);
   const std::string config_dir = std::filesystem::path(opts.config).parent_path().string();
   const CalibrationSpec spec = read_calibration_spec(root, config_dir);
+  dry_run_point(opts.dry_run, [&] { return "calibration " + spec.name; });
   const dem::ContactLaw law = dem::make_contact_law(spec.bed.contact);
   const std::string work = opts.work_dir.empty() ? "out/calibrate_" + spec.name : opts.work_dir;
   const std::string medium_path = opts.medium_out.empty() ? work + "/medium.json" : opts.medium_out;
@@ -230,6 +232,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", opts->resume, "Reuse beds and plate runs already in WORK with the same settings");
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress or summary output");
   cmd->add_flag("--progress", opts->progress, "Show the progress bar even when stderr is not a terminal");
+  cmd->add_flag("--dry-run", opts->dry_run, "Read and check the config, say what would run, run and write nothing");
   cmd->footer(
       "Example:\n  drft calibrate data/configs/calibrate_quick.json -o out/medium_quick.json --resume\n"
       "  (the shipped data/media/dem2d_default.json is the output of calibrate_default.json; do not overwrite it)\n"

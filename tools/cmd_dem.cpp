@@ -125,6 +125,7 @@ Bed prepare_run(const Job& job, const ContactLaw& law, const JobOptions& opts, n
                 FrameWriter& fw, Callbacks& cb, const Check& check) {
   Bed bed = load_bed(job.bed_path);
   check(bed);
+  dry_run_point(opts.dry_run, [&] { return "a DEM run on " + std::to_string(bed.grains.size()) + " grains"; });
   ensure_directory(opts.out_dir);
   maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
   fw = frame_writer(opts.out_dir, job.output);
@@ -139,6 +140,10 @@ int run_bed(const JobOptions& opts) {
   const BedJob job = read_bed_job(load_config(opts), config_dir(opts));
   const ContactLaw law = make_contact_law(job.contact);
   if (job.import_path.empty() || job.deposit.dt_s > 0.0) check_dem_work(bed_work(job, law), job.output.limits);
+  dry_run_point(opts.dry_run, [&] {
+    return job.import_path.empty() ? "a bed of " + std::to_string(job.deposit.grain_count) + " grains"
+                                   : "a bed imported from " + job.import_path;
+  });
   ensure_directory(opts.out_dir);
   nlohmann::json summary = {{"command", "dem bed"}};
   std::unique_ptr<Progress> bar;

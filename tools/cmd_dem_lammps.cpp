@@ -39,6 +39,7 @@ int run_export(const ExportOptions& o) {
   opts.release = parse_lammps_release(o.release);
   opts.duration_s = o.duration_s;
   const Bed bed = load_bed(job.bed_path);
+  dry_run_point(o.job.dry_run, [&] { return "a LAMMPS deck of " + std::to_string(bed.grains.size()) + " grains"; });
   const nlohmann::json m = export_impact_deck(job, bed, opts, o.job.out_dir);
   if (!o.job.quiet) {
     std::printf("export-lammps: %zu grains + projectile, dt %.4g s, %lld steps (%.4g s), LAMMPS %s conventions\n",

@@ -185,6 +185,7 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
   const std::string config_dir = std::filesystem::path(o.job.config).parent_path().string();
   const DemMapSpec spec = read_dem_map_config(root, config_dir, o.force);
   const MapGrid cases = dem_case_grid(spec);
+  dry_run_point(o.job.dry_run, [&] { return std::to_string(cases.size()) + " DEM impact cases"; });
   const std::size_t threads = o.threads > 0 ? o.threads : default_thread_count();
   if (writer) {
     ensure_directory(o.job.out_dir);

@@ -173,6 +173,11 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   const std::string config_dir = std::filesystem::path(o.job.config).parent_path().string();
   const MapSpec spec = read_map_config(root, config_dir, o.force);
   const MapGrid grid = map_grid(spec);
+  dry_run_point(o.job.dry_run, [&] {
+    return std::to_string(grid.size()) + " map cells (" + std::to_string(grid.n_angle()) + " angles x " +
+           std::to_string(grid.n_froude()) + " Fr x " + std::to_string(grid.n_gravity()) + " gravities, " +
+           to_string(spec.refine.mode) + ")";
+  });
   const std::size_t threads = o.threads > 0 ? o.threads : default_thread_count();
 
   if (writer) {

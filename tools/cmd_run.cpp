@@ -18,6 +18,12 @@ int run_once(const JobOptions& opts) {
   const nlohmann::json root = load_config(opts);
   const std::string dir = std::filesystem::path(opts.config).parent_path().string();
   const ImpactSpec spec = read_impact_config(root, dir);
+  dry_run_point(opts.dry_run, [&] {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "1 impact (Fr %.4g, %.4g deg, g %.4g m/s^2, medium %s)", spec.launch.froude,
+                  rad_to_deg(spec.launch.angle_rad), spec.gravity_mps2, spec.medium.name.c_str());
+    return std::string(buf);
+  });
   const ImpactResult r = run_impact(spec);
   write_impact_outputs(opts.out_dir, spec, r);
   if (!opts.quiet) {

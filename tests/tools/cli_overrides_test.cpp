@@ -121,3 +121,28 @@ TEST(CliOverrides, MediumPathFromTheWorkingDirectory) {
 }
 
 }  // namespace
+
+namespace {
+
+// --dry-run reads and checks, then writes nothing: the output directory is not even created.
+TEST(CliOverrides, DryRunChecksAndWritesNothing) {
+  const std::string d = scratch("dry");
+  const std::string src = std::string(DRFT_SOURCE_DIR) + "/data/configs/";
+  const std::string jobs[] = {"run '" + src + "paper_example.json'", "map '" + src + "paper_map.json'",
+                              "dem bed '" + src + "dem_bed.json'", "dem impact '" + src + "dem_impact.json'",
+                              "dem map '" + src + "dem_map_paper.json'"};
+  for (const auto& job : jobs) {
+    const auto r = run_drft(job + " -o '" + d + "/out' --dry-run", d);
+    EXPECT_EQ(r.code, 0) << job << ": " << r.err;
+    EXPECT_EQ(r.out.rfind("config OK: ", 0), 0u) << job << ": " << r.out;
+    EXPECT_FALSE(fs::exists(d + "/out")) << job << " wrote its output directory";
+  }
+  const auto bad = run_drft("run '" + src + "paper_example.json' -o '" + d + "/out' --dry-run --set launch.angle_deg=95", d);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("launch.angle_deg = 95"), std::string::npos) << bad.err;
+  const auto cal = run_drft("calibrate '" + src + "calibrate_quick.json' --work '" + d + "/work' --dry-run", d);
+  EXPECT_EQ(cal.code, 0) << cal.err;
+  EXPECT_FALSE(fs::exists(d + "/work"));
+}
+
+}  // namespace
