@@ -22,7 +22,7 @@ inline std::array<double, kStateSize> to_ode(const ScaledState& s) {
 }
 inline ScaledState from_ode(const double* y) { return {y[0], y[1] - 1.0, y[2], y[3], y[4], y[5]}; }
 
-// The scaled equations of motion (physics.md §2.4) as an ODE with the contact events.
+// The scaled equations of motion (design §2.4) as an ODE with the contact events.
 class DiscOde : public OdeSystem {
  public:
   DiscOde(const DrftForceModel& model, double rest_speed_scaled) : model_(model), rest_(rest_speed_scaled) {}

@@ -205,7 +205,7 @@ Resultant DrftForceModel::polygon(const ScaledState& s) const {
     double ax = std::cos(p1), az = std::sin(p1), bx = std::cos(p2), bz = std::sin(p2);
     double da = s.z + az, db = s.z + bz;
     if (da <= 0 && db <= 0) continue;
-    // Clip to the submerged part (depth is linear along the segment; physics.md §5.3).
+    // Clip to the submerged part (depth is linear along the segment; design §5.3).
     if (da <= 0 || db <= 0) {
       const double f = da / (da - db);  // crossing point P1 + f (P2 - P1)
       const double cx = ax + f * (bx - ax), cz = az + f * (bz - az);

@@ -261,7 +261,7 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
                       {"rho_v2_npm2", main.bulk_density_kgpm3 * lr.speed_mps * lr.speed_mps},
                       {"lambda", num(c.lambda.per_run_lambda[i])}});
     }
-    lam = {{"method", "physics.md 7.3 (a): horizontal plate (beta 0, gamma 90) at constant speed; "
+    lam = {{"method", "design §7.3 (a): horizontal plate (beta 0, gamma 90) at constant speed; "
                       "[F(z, v) - F_qs(z)] / L = lambda rho v^2 with F_qs the quasi-static line (alpha fixed), "
                       "weighted least squares through the origin over the same depth window"},
            {"froude_radius_m", R},
@@ -305,13 +305,13 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
       {"bulk_density",
        main.mass_model == "sphere"
            ? "grain mass per bed area of the DEM bed with LAMMPS sphere masses (phi rho_s 4/3 r): forces are per "
-             "monolayer and the monolayer is treated as unit thickness (physics.md 7.2)"
-           : "grain mass per bed area with unit-thickness disc masses (phi rho_s, physics.md D7)"},
+             "monolayer and the monolayer is treated as unit thickness (design §7.2)"
+           : "grain mass per bed area with unit-thickness disc masses (phi rho_s, docs/physics.md D7)"},
       {"projectile_mass_convention",
        main.mass_model == "sphere"
            ? "Use with a DRFT projectile whose mass_per_length_kgpm equals the DEM projectile's SPHERE mass 4/3 pi R^3 "
              "rho_p (numerically, kg per monolayer), so that Pi_q = zeta0 R^2 / m matches the DEM"
-           : "Use with the DEM projectile's disc mass per metre, pi R^2 rho_p (physics.md D7)"},
+           : "Use with the DEM projectile's disc mass per metre, pi R^2 rho_p (docs/physics.md D7)"},
       {"projectile", {{"radius_m", Rp}, {"density_kgpm3", spec.projectile.density_kgpm3},
                       {"mass_per_length_kgpm", mp},
                       {"pi_q", num(zeta0 * Rp * Rp / mp)},

@@ -22,7 +22,7 @@ struct BedStats {
   double packing_fraction = 0.0;
   // Grain mass per unit bed area [kg/m^2 per metre of thickness, i.e. kg/m^3 for the
   // unit-thickness convention]: phi rho_s for disc masses, phi rho_s (4/3) r for sphere
-  // masses (one monolayer treated as unit thickness, physics.md 7.2).
+  // masses (one monolayer treated as unit thickness, design §7.2).
   double bulk_density_kgpm3 = 0.0;
   double width_m = 0.0, depth_m = 0.0;
   std::size_t grains = 0;

@@ -64,7 +64,7 @@ TEST_F(CalibrationCli, QuickCalibrationGivesPositiveZetaWithUncertainty) {
   EXPECT_TRUE(m["provenance"].contains("metadata"));
   const json c = read_json(work_ / "calibration.json");
   EXPECT_EQ(c["runs"].size(), 9u + 2u);  // 3 x 3 grid + 2 lambda runs
-  // A horizontal plate pushed down is lifted (physics.md 1.2): alpha_z(0, 90 deg) > 0.
+  // A horizontal plate pushed down is lifted (design §1.2): alpha_z(0, 90 deg) > 0.
   EXPECT_GT(c["alpha_z_0_90_npm3"].get<double>(), 0.0);
   for (const auto& r : c["runs"]) {
     EXPECT_TRUE(r["fit_valid"].get<bool>()) << r["id"];

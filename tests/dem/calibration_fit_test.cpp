@@ -156,7 +156,7 @@ TEST(CalibrationFourier, RecoversLiGenericCoefficientsExactly) {
   EXPECT_NEAR(f.r2_z, 1.0, 1e-12);
   EXPECT_NEAR(f.r2_x, 1.0, 1e-12);
   EXPECT_LT(f.zeta0_se_kgpm3, 1e-8 * zeta);
-  // Reference values of physics.md 1.3 through the fitted model.
+  // Reference values of design §1.3 through the fitted model.
   const AlphaValue v = eval_fourier(f, kPi / 4, 0.0);
   EXPECT_NEAR(v.z / zeta, 0.363, 5e-4);
   EXPECT_NEAR(v.x / zeta, 0.341, 5e-4);

@@ -194,6 +194,47 @@ def check_help_examples(c):
                 c.check_command(f"drft {sub} --help", text, line)
 
 
+def tracked_text_files(root):
+    r = subprocess.run(["git", "ls-files"], capture_output=True, text=True, cwd=root)
+    names = r.stdout.split() if r.returncode == 0 else []
+    keep = re.compile(r"\.(cpp|hpp|h|md|sh|py|json|cmake|txt|js|in)$")
+    return [n for n in names if keep.search(n) and "node_modules" not in n and not n.startswith("tests/data/")]
+
+
+def check_citations(c, root):
+    """A reader with only the repository can follow every reference: `design §N` has a row in
+    docs/physics.md section 10, `Dn` a row in section 9, `docs/X.md §N` a heading "## N." in X.md, and
+    nothing cites the design notes' own files."""
+    physics = open(os.path.join(root, "docs", "physics.md"), encoding="utf-8").read()
+    rows = set(re.findall(r"^\| design §([\d.]+) \|", physics, re.M))
+    decisions = set(re.findall(r"^\| D(\d+) \|", physics, re.M))
+    headings = {}
+    for path in tracked_text_files(root):
+        try:
+            text = open(os.path.join(root, path), encoding="utf-8").read()
+        except (UnicodeDecodeError, FileNotFoundError):
+            continue
+        for n, line in enumerate(text.splitlines(), 1):
+            where = f"{path}:{n}"
+            if path != "docs/physics.md" or not line.startswith("| design §"):
+                for group in re.findall(r"design (§[\d.]*\d(?:(?:, | and | / |-)§[\d.]*\d)*)", line):
+                    for sec in re.findall(r"§([\d.]*\d)", group):
+                        if sec not in rows:
+                            c.fail(where, f"cites design §{sec}, which docs/physics.md section 10 does not carry")
+            for d in re.findall(r"\bD(\d{1,2})\b", line):
+                if d not in decisions and re.search(r"physics\.md D|\(D\d|, D\d|D\d+[,:)]|decision", line):
+                    c.fail(where, f"cites D{d}, which docs/physics.md section 9 does not carry")
+            for doc, sec in re.findall(r"docs/(\w+)\.md,? §\s?(\d+)", line):
+                if doc not in headings:
+                    f = os.path.join(root, "docs", doc + ".md")
+                    headings[doc] = set(re.findall(r"^##\s+(\d+)\.", open(f, encoding="utf-8").read(), re.M)) if (
+                        os.path.exists(f)) else set()
+                if sec not in headings[doc]:
+                    c.fail(where, f"cites docs/{doc}.md §{sec}, which has no section {sec}")
+            if re.search(r"\b(style|architecture)\.md\s*§|\bstyle\.md\b|(?<!docs/)\bphysics\.md\s*§", line):
+                c.fail(where, "cites a section of a design note that is not in the repository")
+
+
 def main():
     drft = os.path.abspath(sys.argv[1])
     if sys.argv[2] == "--self-test":
@@ -201,6 +242,7 @@ def main():
     root = sys.argv[2]
     c = run_checks(drft, root)
     check_help_examples(c)
+    check_citations(c, root)
     blocks = c.blocks
     print(f"docs check: {blocks} JSON blocks, {c.checked} drft commands ({c.ran} run with --dry-run), "
           f"{len(c.failures)} problems")

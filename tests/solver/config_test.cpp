@@ -1,6 +1,6 @@
 // Config validation: one test per rule, asserting the message ("<path> = <value>: <rule>").
 //
-// Independent answer: the contract of architecture.md §4-§5 (unknown keys rejected with a hint,
+// Independent answer: the contract of docs/errors.md (unknown keys rejected with a hint,
 // wrong types, out-of-range and non-finite numbers, required keys, choice lists; messages name the
 // JSON path, the value and the rule).
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
-// DRFT force on the disc (physics.md §2.4, §5, §6.4, §6.5).
+// DRFT force on the disc (design §2.4, design §5, design §6.4, design §6.5).
 //
-// Independent answers: the closed form of the slow vertical push (§6.4) and its tabulated values,
-// the polygon-error table (§5.2), the N = 1000 polygon horizontal-drag numbers (§6.5), symmetry
+// Independent answers: the closed form of the slow vertical push (design §6.4) and its tabulated values,
+// the polygon-error table (design §5.2), the N = 1000 polygon horizontal-drag numbers (design §6.5), symmetry
 // (mirror x -> -x), a trapezoid-rule integral of the inertial term written here, and the energy law
-// (every element does negative work, §6.5).
+// (every element does negative work, design §6.5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +16,7 @@
 namespace drft {
 namespace {
 
-// alpha_scale = 1, pi_i = 0, zeta0 = 1: the resultant is the §6.4 / §6.5 quantity per zeta b_w = R = 1.
+// alpha_scale = 1, pi_i = 0, zeta0 = 1: the resultant is the design §6.4 / design §6.5 quantity per zeta b_w = R = 1.
 ScaledMedium unit_medium(double pi_i = 0.0) {
   ScaledMedium m;
   m.alpha = AlphaModel::fourier(1.0, FourierCoefficients::li2013_generic());
@@ -51,7 +51,7 @@ ScaledState at_depth(double d, double vx, double vz, double omega = 0.0, double 
   return s;
 }
 
-// physics.md §6.4 closed form (zeta b_w = R = 1).
+// design §6.4 closed form (zeta b_w = R = 1).
 double f_up_closed(double d) {
   const double a = 0.206 + 0.358, c = 0.169 + 0.212 + 0.055;
   const double th0 = d >= 2.0 ? kPi : std::acos(1.0 - d);
@@ -74,7 +74,7 @@ TEST(ForceModelPush, ClosedFormMatchesPhysicsTable) {
 }
 
 TEST(ForceModelPush, ArcModeMatchesClosedForm) {
-  // physics.md D9: exact active arc with Gauss-Legendre quadrature, default order 16.
+  // docs/physics.md D9: exact active arc with Gauss-Legendre quadrature, default order 16.
   ForceModelOptions opt = arc_sharp();
   opt.order = 16;
   const DrftForceModel model(unit_medium(), opt);
@@ -92,7 +92,7 @@ TEST(ForceModelPush, ArcModeMatchesClosedForm) {
 
 TEST(ForceModelPush, ArcModeDefaultOrderAccuracy) {
   // The solver's default order (8) on the slow push: quadrature error well below the 1e-4 R depth
-  // target. (physics.md D9 names order 16 as the default; order 8 is ~2.3e-8 relative here.)
+  // target. (docs/physics.md D9 names order 16 as the default; order 8 is ~2.3e-8 relative here.)
   const DrftForceModel model(unit_medium(), arc_sharp());
   for (const auto& row : kPush) {
     const double f = f_up_closed(row.d);
@@ -101,7 +101,7 @@ TEST(ForceModelPush, ArcModeDefaultOrderAccuracy) {
 }
 
 TEST(ForceModelPush, RateIndependentAndLinearInZeta) {
-  // §6.1: with pi_i = 0 the force does not depend on the speed; it scales with alpha_scale.
+  // design §6.1: with pi_i = 0 the force does not depend on the speed; it scales with alpha_scale.
   const DrftForceModel model(unit_medium(), arc_sharp());
   ScaledMedium m2 = unit_medium();
   m2.alpha_scale = 3.0;
@@ -115,7 +115,7 @@ TEST(ForceModelPush, RateIndependentAndLinearInZeta) {
 }
 
 TEST(ForceModelPush, PolygonErrorWithinPhysicsTable) {
-  // physics.md §5.2 (polygon vs closed form), percent, to the table's precision.
+  // design §5.2 (polygon vs closed form), percent, to the table's precision.
   struct Row {
     int n;
     double d, pct, tol;
@@ -155,7 +155,7 @@ TEST(ForceModelPush, PolygonConvergesToArcAsOneOverNSquared) {
 }
 
 TEST(ForceModelDrag, HorizontalDragMatchesPhysicsTable) {
-  // physics.md §6.5, v = (1, 0), omega = 0, N = 1000 polygon numbers (F_x, F_z), z down.
+  // design §6.5, v = (1, 0), omega = 0, N = 1000 polygon numbers (F_x, F_z), z down.
   struct Row {
     double d, fx, fz;
   };
@@ -166,7 +166,7 @@ TEST(ForceModelDrag, HorizontalDragMatchesPhysicsTable) {
     const Resultant r = arc.resultant(at_depth(row.d, 1.0, 0.0));
     EXPECT_NEAR(r.fx, row.fx, 1e-4) << row.d;
     EXPECT_NEAR(r.fz, row.fz, 1e-4) << row.d;
-    // N = 20 within a few percent (the §5.2 tolerance band for N = 20 at these depths).
+    // N = 20 within a few percent (the design §5.2 tolerance band for N = 20 at these depths).
     const Resultant p = poly20.resultant(at_depth(row.d, 1.0, 0.0));
     EXPECT_NEAR(p.fx, row.fx, 0.04 * std::fabs(row.fx) + 1e-3) << row.d;
     EXPECT_NEAR(p.fz, row.fz, 0.04 * std::fabs(row.fz) + 1e-3) << row.d;
@@ -292,7 +292,7 @@ TEST(ForceModelInertia, VerticalPushMatchesTrapezoidIntegral) {
     const Resultant a = with.resultant(s), b = without.resultant(s);
     EXPECT_NEAR(a.fz - b.fz, iz, 1e-8 * std::fabs(iz)) << d;
     EXPECT_NEAR(a.fx - b.fx, ix, 1e-10) << d;
-    EXPECT_NEAR(a.torque - b.torque, 0.0, 1e-10) << d;  // purely radial: no torque (§2.1)
+    EXPECT_NEAR(a.torque - b.torque, 0.0, 1e-10) << d;  // purely radial: no torque (design §2.1)
     // Second discretisation: a fine polygon agrees to its O(1/N^2) error.
     const Resultant pa = poly_with.resultant(s), pb = poly_without.resultant(s);
     EXPECT_NEAR(pa.fz - pb.fz, iz, 1e-4 * std::fabs(iz)) << d;
@@ -344,7 +344,7 @@ TEST(ForceModelRegularisation, DefaultCloseToSharpAtHighSpeed) {
 }
 
 TEST(ForceModelEnergy, PowerNeverPositive) {
-  // P = F.v_c + torque omega = sum over elements of t . v_p <= 0 (§6.5: RFT power per element < 0,
+  // P = F.v_c + torque omega = sum over elements of t . v_p <= 0 (design §6.5: RFT power per element < 0,
   // inertial power -pi_i v_n^3 <= 0).
   std::mt19937 rng(99);
   for (const ForceModelOptions& opt : all_modes()) {

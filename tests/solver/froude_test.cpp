@@ -1,4 +1,4 @@
-// Exact Froude scaling across gravities (physics.md §2.4, §6.3, D3).
+// Exact Froude scaling across gravities (design §2.4, §6.3, D3).
 //
 // Independent answer: the scaling law. Built from SI inputs (speed_mps = Fr sqrt(g R) through the
 // config reader) at 9.81, 1.62 and 6.27e-5 m/s^2, converted to SI with to_si and back to

@@ -1,4 +1,4 @@
-// One impact end to end: free flight, events, symmetry, energy, outcomes (physics.md §3, §5.1, §6.5).
+// One impact end to end: free flight, events, symmetry, energy, outcomes (design §3, §5.1, §6.5).
 //
 // Independent answers: the ballistic closed form (contact time, post-exit flight), symmetry
 // (vertical impact, mirror launch), the energy law (mechanical energy never increases), and the
@@ -82,7 +82,7 @@ TEST(ImpactFlight, ContactTimeMatchesBallisticClosedForm) {
 }
 
 TEST(ImpactSymmetry, VerticalImpactStaysOnAxisWithoutSpin) {
-  // physics.md §6.5: theta = 90 deg, omega0 = 0 keeps x_c = 0 and omega = 0 at all times.
+  // design §6.5: theta = 90 deg, omega0 = 0 keeps x_c = 0 and omega = 0 at all times.
   // (cos(pi/2) = 6.1e-17 in floating point, so allow round-off-sized drift only.)
   const ImpactSpec spec = base_spec();
   for (double fr : {3.553, 12.0, 24.87}) {
@@ -134,7 +134,7 @@ const std::vector<std::pair<double, double>> kMirrorCases{{24.87, 45}, {5.0, 70}
                                                           {3.553, 20}, {3.553, 70}, {24.87, 70}, {12.0, 50}};
 
 TEST(ImpactSymmetry, MirrorLaunchMirrorsTrajectoryWithinIntegratorTolerance) {
-  // physics.md §6.5: launching toward -x mirrors the trajectory (x -> -x, omega -> -omega).
+  // design §6.5: launching toward -x mirrors the trajectory (x -> -x, omega -> -omega).
   // Here to the integrator's tolerance (rtol 1e-6 on states of size ~Fr), in both integration modes.
   for (IntegrationMode mode : {IntegrationMode::Arc, IntegrationMode::Polygon}) {
     ImpactSpec spec = base_spec();
@@ -170,7 +170,7 @@ TEST(ImpactSymmetry, MirrorLaunchMirrorsTrajectoryTo1e9) {
 }
 
 TEST(ImpactEnergy, MechanicalEnergyNeverIncreases) {
-  // dE/dt = power of the DRFT forces <= 0 (physics.md §6.5); allow only integrator-tolerance growth.
+  // dE/dt = power of the DRFT forces <= 0 (design §6.5); allow only integrator-tolerance growth.
   ImpactSpec spec = base_spec();
   spec.output.sample_every_scaled = 0.002;
   const double k = spec.projectile.inertia_factor;

@@ -1,9 +1,9 @@
-// Poncelet / Katsuragi-Durian plate impact through the project's CVODE wrapper (physics.md §6.2).
+// Poncelet / Katsuragi-Durian plate impact through the project's CVODE wrapper (design §6.2).
 //
 //   m z'' = m g - k z - b z'^2 ,  k = alpha0 g w ,  b = lambda rho w   (z down, z' > 0)
 //
 // Independent answers: the Lambert-W closed form of the maximum depth (CB13 energy-depth recast,
-// physics.md §6.2) evaluated with GSL's W0, the §6.2 table, and the quasi-static (b -> 0) limit.
+// design §6.2) evaluated with GSL's W0, the §6.2 table, and the quasi-static (b -> 0) limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,7 +113,7 @@ TEST(Poncelet, CvodeMaxDepthMatchesLambertW) {
 }
 
 TEST(Poncelet, QuasiStaticLimit) {
-  // b -> 0: z_max = mg/k + sqrt((mg/k)^2 + m v0^2/k) (physics.md §6.2 limits).
+  // b -> 0: z_max = mg/k + sqrt((mg/k)^2 + m v0^2/k) (design §6.2 limits).
   gsl_set_error_handler_off();
   Plate p;
   p.lambda = 1e-6;

@@ -1,4 +1,4 @@
-// Effect of the near-rest regularisation (physics.md §5.5; issue: "test its effect on outcomes and depths").
+// Effect of the near-rest regularisation (design §5.5; issue: "test its effect on outcomes and depths").
 //
 // Independent answers: (1) the model's answer must not depend on the smoothing speed v_reg once it is
 // small (a converged parameter sweep 2.5e-3 / 5e-3 / 1e-2); (2) on ricochets, which never approach rest,

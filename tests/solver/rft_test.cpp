@@ -1,8 +1,8 @@
-// RFT alpha model: Li 2013 generic fit, sign conventions, table model (physics.md §1.2, §1.3, §6.5).
+// RFT alpha model: Li 2013 generic fit, sign conventions, table model (design §1.2, design §1.3, design §6.5).
 //
-// Independent answers: the tabulated values and closed forms of physics.md §1.3 (derived by an
+// Independent answers: the tabulated values and closed forms of design §1.3 (derived by an
 // independent script), a direct trigonometric evaluation of the Fourier sum written here (second
-// method), the bilinear interpolation error bound, and the §6.5 energy bound.
+// method), the bilinear interpolation error bound, and the design §6.5 energy bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,7 +20,7 @@ constexpr double kDeg = kPi / 180.0;
 
 AlphaModel generic(double zeta = 1.0) { return AlphaModel::fourier(zeta, FourierCoefficients::li2013_generic()); }
 
-// Second method: the Fourier sum exactly as printed in physics.md §1.3,
+// Second method: the Fourier sum exactly as printed in design §1.3,
 // alpha = zeta sum_{m=-1..1} sum_{n=0..1} [A cos(2 pi (m beta/pi + n gamma/(2 pi))) + B sin(...)].
 AlphaPair direct_sum(const FourierCoefficients& c, double zeta, double beta, double gamma) {
   AlphaPair out;
@@ -41,7 +41,7 @@ struct TableRow {
   double beta_deg, gamma_deg, az, ax;
 };
 
-// physics.md §1.3 "Reference values for unit tests" (generic, zeta = 1).
+// design §1.3 "Reference values for unit tests" (generic, zeta = 1).
 const TableRow kReference[] = {
     {0, 90, 1.0000, 0.0000},    {0, -90, -0.2500, 0.0000},  {0, 0, 0.3750, 0.1360},
     {90, 0, 0.0370, 0.3700},    {45, 0, 0.3630, 0.3410},    {-45, 0, 0.0490, 0.1650},
@@ -59,7 +59,7 @@ TEST(RftAlpha, GenericFitMatchesPhysicsTable) {
 }
 
 TEST(RftAlpha, ZetaScalesLinearlyAndNormalises) {
-  // alpha_z(0, pi/2) = zeta exactly (A00 + A10 + B11 + B01 + B-11 = 1, physics.md §1.3).
+  // alpha_z(0, pi/2) = zeta exactly (A00 + A10 + B11 + B01 + B-11 = 1, design §1.3).
   const AlphaModel a = generic(60000.0);
   EXPECT_NEAR(a.eval(0.0, kPi / 2).z, 60000.0, 1e-9);
   const AlphaModel one = generic();
@@ -72,14 +72,14 @@ TEST(RftAlpha, ZetaScalesLinearlyAndNormalises) {
 }
 
 TEST(RftAlpha, VerticalMotionClosedForms) {
-  // physics.md §1.3: alpha_z(beta, pi/2) = 0.564 + 0.436 cos 2 beta, alpha_x(beta, pi/2) = 0.219 sin 2 beta.
+  // design §1.3: alpha_z(beta, pi/2) = 0.564 + 0.436 cos 2 beta, alpha_x(beta, pi/2) = 0.219 sin 2 beta.
   const AlphaModel a = generic();
   for (int d = -90; d <= 90; ++d) {
     const double b = d * kDeg;
     const AlphaPair v = a.eval(b, kPi / 2);
     EXPECT_NEAR(v.z, 0.564 + 0.436 * std::cos(2 * b), 1e-12) << d;
     EXPECT_NEAR(v.x, 0.219 * std::sin(2 * b), 1e-12) << d;
-    // Mirror symmetry used for v_x = 0 (physics.md §1.2): alpha_z even, alpha_x odd in beta at gamma = +-pi/2.
+    // Mirror symmetry used for v_x = 0 (design §1.2): alpha_z even, alpha_x odd in beta at gamma = +-pi/2.
     for (double g : {kPi / 2, -kPi / 2}) {
       const AlphaPair p = a.eval(b, g), m = a.eval(-b, g);
       EXPECT_NEAR(p.z, m.z, 1e-14);
@@ -134,7 +134,7 @@ TEST(RftAlpha, FullCoefficientSetMatchesDirectFourierSum) {
   }
 }
 
-// World-frame traction per unit depth from li_angles (physics.md §1.2 algorithm).
+// World-frame traction per unit depth from li_angles (design §1.2 algorithm).
 struct Traction {
   double tx, tz;
 };
@@ -218,7 +218,7 @@ TEST(RftAngles, MirrorSymmetryOfTraction) {
     EXPECT_NEAR(l.cg, lm.cg, 1e-15);
     EXPECT_NEAR(l.sg, lm.sg, 1e-15);
   }
-  // Vertical motion: the two mirror choices for v_x = 0 agree (physics.md §1.2).
+  // Vertical motion: the two mirror choices for v_x = 0 agree (design §1.2).
   for (int d = -179; d < 180; d += 7) {
     const double nx = std::cos(d * kDeg), nz = std::sin(d * kDeg);
     const Traction t = traction(a, nx, nz, 0, 1), m = traction(a, -nx, nz, 0, 1);
@@ -278,7 +278,7 @@ TEST(RftTable, ReproducesFourierAtNodesAndWithinBilinearBound) {
 }
 
 TEST(RftEnergy, ElementPowerIsNegativeOnOneDegreeGrid) {
-  // physics.md §6.5: -alpha_x cos gamma - alpha_z sin gamma <= -0.054 zeta over the whole domain.
+  // design §6.5: -alpha_x cos gamma - alpha_z sin gamma <= -0.054 zeta over the whole domain.
   const double zeta = 2.5;
   const AlphaModel a = generic(zeta);
   double worst = -1e300;

@@ -1,8 +1,8 @@
-// `drft run` end to end (architecture.md §4-§6): exit codes, summary.json keys, trajectory.csv header,
+// `drft run` end to end (README.md, One impact; docs/errors.md): exit codes, summary.json keys, trajectory.csv header,
 // the paper example at three gravities, bad configs.
 //
-// Independent answers: the file contracts of architecture.md §6, the exit-status contract of §4, and
-// exact Froude scaling (same Fr -> same outcome and max depth / R at every gravity, physics.md §6.3).
+// Independent answers: the file contracts of README.md (One impact), the exit-status contract of docs/errors.md, and
+// exact Froude scaling (same Fr -> same outcome and max depth / R at every gravity, design §6.3).
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -66,7 +66,7 @@ TEST(CliRun, PaperExampleAtThreeGravities) {
     ASSERT_TRUE(fs::exists(out + "/summary.json")) << g;
     ASSERT_TRUE(fs::exists(out + "/trajectory.csv")) << g;
     const nlohmann::json s = nlohmann::json::parse(read_text(out + "/summary.json"));
-    // architecture.md §6: outcome, inputs echoed, max depth [m and /R], contact and end times [s and
+    // README.md, One impact: outcome, inputs echoed, max depth [m and /R], contact and end times [s and
     // scaled], event log, final state, solver stats, resolved config, metadata.
     for (const char* key : {"outcome", "inputs", "max_depth_m", "max_depth_over_radius", "contact_time_s",
                             "contact_time_scaled", "end_time_s", "end_time_scaled", "events", "final_state",
@@ -151,7 +151,7 @@ TEST(CliRun, HelpExitsZero) {
 }
 
 TEST(CliRun, UnresolvedByTimeLimitStillExitsZeroWithReason) {
-  // Exit 0 for any solved outcome (architecture.md §4); a t_max hit is unresolved with a reason.
+  // Exit 0 for any solved outcome (docs/errors.md, exit statuses); a t_max hit is unresolved with a reason.
   const std::string base = fresh_dir("tmax");
   const Cmd r = drft("run '" + example() + "' -o '" + base + "/out' --set solver.t_max_scaled=0.01", base);
   EXPECT_EQ(r.code, 0) << r.err;

@@ -1,6 +1,6 @@
 // Units, frame and named physical helpers.
 //
-// Frame (physics.md D1): x horizontal (launch direction +x), z is DEPTH, positive
+// Frame (docs/physics.md D1): x horizontal (launch direction +x), z is DEPTH, positive
 // downward, free surface at z = 0, gravity along +z. The DEM uses the same frame.
 // All interfaces are SI; angles are degrees in JSON/CLI and radians in code.
 #pragma once
@@ -34,7 +34,7 @@ std::string gravity_name(double g_mps2);
 // "earth, moon, ..." for error messages.
 std::string gravity_preset_names();
 
-// Froude number Fr = v / sqrt(g L), L = projectile radius (physics.md D2).
+// Froude number Fr = v / sqrt(g L), L = projectile radius (docs/physics.md D2).
 inline double froude(double speed_mps, double g_mps2, double length_m) {
   return speed_mps / std::sqrt(g_mps2 * length_m);
 }

@@ -7,7 +7,7 @@
 //
 // Angles in the z-down world frame: the plate line direction is
 // u = (cos beta, -sin beta), i.e. beta is the counter-clockwise angle from +x
-// seen with z up (Li 2013 / physics.md 1.2); a velocity along gamma is
+// seen with z up (Li 2013 / design §1.2); a velocity along gamma is
 // v = speed (cos gamma, sin gamma), gamma = +90 deg straight down.
 //
 // Every step the engine stores the force and torque the grains (and walls)

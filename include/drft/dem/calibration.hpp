@@ -1,12 +1,12 @@
-// Calibration fits (physics.md 7.3): DEM plate intrusions -> alpha(beta, gamma),
+// Calibration fits (design §7.3): DEM plate intrusions -> alpha(beta, gamma),
 // the Li 2013 Fourier form, and lambda. Pure math on numbers; no DEM runs here.
 //
-// Units (physics.md D7, 7.2): forces per unit length of plate F/L [N/m] per
+// Units (docs/physics.md D7, 7.2): forces per unit length of plate F/L [N/m] per
 // metre of out-of-plane thickness (or per monolayer treated as unit thickness
 // for sphere-mass beds), depths [m], alpha = d(F/L)/d(depth) [N/m^3],
 // alpha0 = alpha / g [kg/m^3].
 //
-// Sign convention (physics.md 1.2, Li frame for motion toward +x, z down):
+// Sign convention (design §1.2, Li frame for motion toward +x, z down):
 // the grains' force on the plate is F = (fx, fz) in the world frame; the RFT
 // traction is t_x = -alpha_x depth, t_z = -alpha_z depth, so
 //   alpha_x = -d(fx/L)/d(depth),   alpha_z = -d(fz/L)/d(depth)
@@ -88,7 +88,7 @@ double inertial_number(double speed_mps, double length_m, double grain_diameter_
                        double gravity_mps2, double depth_m);
 
 // ---------------------------------------------------------------------------
-// Fourier fit of alpha0(beta, gamma) (Li 2013 form, physics.md 1.3)
+// Fourier fit of alpha0(beta, gamma) (Li 2013 form, design §1.3)
 // ---------------------------------------------------------------------------
 
 struct AlphaPoint {
@@ -132,7 +132,7 @@ struct AlphaValue {
 AlphaValue eval_fourier(const FourierFit& fit, double beta_rad, double gamma_rad);
 
 // ---------------------------------------------------------------------------
-// lambda (physics.md 7.3 a): [F(z, v) - F_qs(z)] / L = lambda rho v^2
+// lambda (design §7.3 a): [F(z, v) - F_qs(z)] / L = lambda rho v^2
 // ---------------------------------------------------------------------------
 
 struct LambdaRun {

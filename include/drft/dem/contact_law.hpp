@@ -10,7 +10,7 @@
 // t = (-n_z, n_x), spins are scalars about the out-of-plane axis, and the
 // tangential spring is a scalar displacement along t (the 2D equivalent of the
 // LAMMPS rotate-and-rescale of the 3D spring). Units are SI; with the project's
-// unit-thickness convention (physics.md D7) a force acts on a 1 m thick slab.
+// unit-thickness convention (docs/physics.md D7) a force acts on a 1 m thick slab.
 //
 // The kernel `evaluate_contact` is a pure function of the geometry, the
 // relative velocity and the contact's history; it never throws.

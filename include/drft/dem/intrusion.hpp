@@ -1,4 +1,4 @@
-// Driven intrusions for calibration (physics.md 7.3): a plate of length L at
+// Driven intrusions for calibration (design §7.3): a plate of length L at
 // orientation beta, or a disc, pushed at constant speed along direction gamma
 // through a settled bed, with the grain force on it logged against depth.
 //

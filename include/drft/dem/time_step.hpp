@@ -1,4 +1,4 @@
-// Time step from the binary contact time (physics.md 7.1).
+// Time step from the binary contact time (design §7.1).
 //
 // Hertz: t_c = 2.868 (m_eff^2 / (R_eff E_eff^2 v))^(1/5), v the largest expected
 // normal approach speed (the prefactor is 3.2145 (15/16)^(2/5), checked by the

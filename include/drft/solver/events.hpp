@@ -1,4 +1,4 @@
-// Named events of an impact: signed conditions with directions (style.md §5).
+// Named events of an impact: signed conditions with directions.
 // The same table drives CVODE rootfinding and the fixed-step integrator.
 #pragma once
 

@@ -1,4 +1,4 @@
-// DRFT force on the disc as a pure function of the scaled state (physics.md §2, §5).
+// DRFT force on the disc as a pure function of the scaled state (design §2, §5).
 //
 // Traction on a submerged element (per unit perimeter length, z-down world frame):
 //   t = w_lead * [ ramp(|v_p|) * t_RFT(beta, gamma, depth)  -  lambda rho v_n^2 n ]

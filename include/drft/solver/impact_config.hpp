@@ -1,4 +1,4 @@
-// Reading the impact sections of a JSON config (architecture.md §5). All
+// Reading the impact sections of a JSON config (README.md, Configuration). All
 // validation happens here; errors name the JSON path, the value and the rule.
 #pragma once
 

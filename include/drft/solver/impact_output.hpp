@@ -1,4 +1,4 @@
-// Output files of one impact (architecture.md §6): summary.json and trajectory.csv.
+// Output files of one impact (README.md, One impact): summary.json and trajectory.csv.
 #pragma once
 
 #include <ostream>

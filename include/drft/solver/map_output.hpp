@@ -1,4 +1,4 @@
-// map.json of a DRFT map (architecture.md §6); map.csv is written by the campaign's MapCsvWriter.
+// map.json of a DRFT map (docs/maps.md, Outputs); map.csv is written by the campaign's MapCsvWriter.
 #pragma once
 
 #include <string>

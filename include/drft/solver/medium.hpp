@@ -1,4 +1,4 @@
-// A granular medium for the DRFT solver (physics.md D4-D7).
+// A granular medium for the DRFT solver (docs/physics.md D4-D7).
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Outcome classification (physics.md §3, D11), fed by the event log.
+// Outcome classification (design §3, D11), fed by the event log.
 #pragma once
 
 #include "drft/solver/impact.hpp"

@@ -1,8 +1,8 @@
-// Granular RFT stress-per-depth models alpha(beta, gamma) (physics.md §1).
+// Granular RFT stress-per-depth models alpha(beta, gamma) (design §1).
 //
 // Values are GRAVITY-NORMALISED: alpha0 = alpha / g in kg/m^3 (D5, D7); the
 // stress per unit depth at gravity g is alpha0 * g [N/m^3].
-// Sign convention (Li 2013 frame, physics.md §1.2): alpha_z > 0 is an upward
+// Sign convention (Li 2013 frame, design §1.2): alpha_z > 0 is an upward
 // force (opposing gravity), alpha_x > 0 opposes the horizontal motion.
 // Angles beta, gamma in radians, both in [-pi/2, pi/2].
 #pragma once
@@ -27,7 +27,7 @@ struct FourierCoefficients {
   std::array<double, 6> A{}, B{}, C{}, D{};
   static constexpr int index(int m, int n) { return (m + 1) + 3 * n; }
   // The nine "generic" coefficients of Li et al. 2013 (Table S2), normalised so
-  // that alpha_z(0, pi/2) = 1 (physics.md §1.3).
+  // that alpha_z(0, pi/2) = 1 (design §1.3).
   static FourierCoefficients li2013_generic();
   // Coefficient names "A00", "A10", "A-11", ... in index order for one letter.
   static std::string name(char letter, int m, int n);
@@ -99,7 +99,7 @@ class AlphaModel {
   std::shared_ptr<const AlphaTable> table_;
 };
 
-// Element angles in the Li frame (physics.md §1.2) for outward normal n and
+// Element angles in the Li frame (design §1.2) for outward normal n and
 // element velocity v, both in the z-down world frame. `s` is the mirror sign
 // (+1 when the motion is toward +x). Returned as double-angle / unit-direction terms.
 struct LiAngles {
@@ -109,7 +109,7 @@ struct LiAngles {
 };
 // `speed` = |v| (passed in because the caller usually has it).
 inline LiAngles li_angles(double nx, double nz, double vx, double vz, double speed) {
-  // Mirror so the motion is toward +x' (physics.md §1.2). For v_x == 0 use the
+  // Mirror so the motion is toward +x' (design §1.2). For v_x == 0 use the
   // normal's side; the generic fit is symmetric there, so either choice agrees.
   const double s = vx > 0 ? 1.0 : (vx < 0 ? -1.0 : (nx < 0 ? -1.0 : 1.0));
   LiAngles a;

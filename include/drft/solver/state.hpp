@@ -1,4 +1,4 @@
-// The dimensionless state of the disc (physics.md §2.4, D3).
+// The dimensionless state of the disc (design §2.4, D3).
 // Lengths / R, time / sqrt(R/g), velocities / sqrt(g R), omega * sqrt(R/g).
 // z is the depth of the CENTRE (positive down); the lowest point is at depth z + 1.
 #pragma once
