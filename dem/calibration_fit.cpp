@@ -99,8 +99,8 @@ PlateAlpha fit_plate_alpha(const std::vector<IntrusionSample>& samples, double l
     if (travel < w.skip_travel_m) continue;
     if (s.depth_m < w.depth_lo_m || s.depth_m > w.depth_hi_m) continue;
     depth.push_back(s.depth_m);
-    fx.push_back(s.fx_n / length_m);
-    fz.push_back(s.fz_n / length_m);
+    fx.push_back(s.fx_npm / length_m);
+    fz.push_back(s.fz_npm / length_m);
     lo = std::min(lo, s.depth_m);
     hi = std::max(hi, s.depth_m);
   }

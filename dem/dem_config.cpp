@@ -233,9 +233,10 @@ void read_projectile(ConfigReader& root, ProjectileSpec& p, nlohmann::json& res)
   res["projectile"] = {{"radius_m", p.radius_m}, {"density_kgpm3", p.density_kgpm3}, {"inertia_factor", p.inertia_factor}};
 }
 
-void read_bed_ref(ConfigReader& root, const std::string& dir, std::string& bed_path,
+void read_bed_ref(ConfigReader& root, const std::string& dir, std::string& bed_path, std::string& bed_path_given,
                   std::optional<double>& gravity, SettleSpec& relax, nlohmann::json& res) {
-  bed_path = resolve_path(root.require_string("bed"), dir);
+  bed_path_given = root.require_string("bed");
+  bed_path = resolve_path(bed_path_given, dir);
   res["bed"] = bed_path;
   gravity = read_optional_gravity(root, res);
   relax = relax_defaults();
@@ -251,7 +252,7 @@ ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& di
   ImpactJob job;
   nlohmann::json& res = job.resolved;
   job.contact = read_contact(root, res);
-  read_bed_ref(root, dir, job.bed_path, job.gravity_mps2, job.relax, res);
+  read_bed_ref(root, dir, job.bed_path, job.bed_path_given, job.gravity_mps2, job.relax, res);
   ImpactSpec& s = job.impact;
   read_projectile(root, s.projectile, res);
   ConfigReader l = root.object("launch");
@@ -289,7 +290,7 @@ IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& 
   IntrudeJob job;
   nlohmann::json& res = job.resolved;
   job.contact = read_contact(root, res);
-  read_bed_ref(root, dir, job.bed_path, job.gravity_mps2, job.relax, res);
+  read_bed_ref(root, dir, job.bed_path, job.bed_path_given, job.gravity_mps2, job.relax, res);
   job.plate = root.choice("body", "plate", {"plate", "disc"}) == "plate";
   res["body"] = job.plate ? "plate" : "disc";
   double dt = 0.0, spc = 30.0;
@@ -359,13 +360,15 @@ void read_map_bed(ConfigReader& root, const std::string& dir, DemMapSpec& spec) 
   const Json* bed = root.raw("bed");
   if (bed == nullptr) root.fail("bed", "required: a bed file, or {\"config\": a drft dem bed config}");
   if (bed->is_string()) {
-    spec.bed_path = map_bed_path(bed->get<std::string>(), dir);
+    spec.bed_path_given = bed->get<std::string>();
+    spec.bed_path = map_bed_path(spec.bed_path_given, dir);
     spec.resolved["bed"] = spec.bed_path;
     return;
   }
   if (!bed->is_object()) root.fail("bed", "must be a bed file name or {\"config\": a drft dem bed config}");
   ConfigReader b = root.object("bed");
-  spec.bed_config_path = map_bed_path(b.require_string("config"), dir);
+  spec.bed_path_given = b.require_string("config");
+  spec.bed_config_path = map_bed_path(spec.bed_path_given, dir);
   b.finish();
   spec.resolved["bed"] = {{"config", spec.bed_config_path}};
 }

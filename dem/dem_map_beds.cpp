@@ -8,6 +8,7 @@
 #include "drft/campaign/map_checkpoint.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/config_reader.hpp"
+#include "drft/common/file_provenance.hpp"
 #include "drft/dem/bed_io.hpp"
 #include "drft/dem/dem_map.hpp"
 #include "drft/dem/time_step.hpp"
@@ -53,7 +54,7 @@ Base base_bed(const DemMapSpec& spec, const std::string& dir, const PhaseProgres
   if (!spec.bed_path.empty()) {
     b.bed = load_bed(spec.bed_path);
     b.fingerprint = map_fingerprint(file_text(spec.bed_path));
-    b.info = {{"source", spec.bed_path}};
+    b.info = {{"source", spec.bed_path}, {"bed_file", to_json(file_provenance(spec.bed_path_given, spec.bed_path))}};
     return b;
   }
   const std::string cfg_dir = std::filesystem::path(spec.bed_config_path).parent_path().string();
@@ -63,12 +64,18 @@ Base base_bed(const DemMapSpec& spec, const std::string& dir, const PhaseProgres
   nlohmann::json note;
   if (auto c = cached(file, b.fingerprint, note)) {
     b.bed = std::move(*c);
-    b.info = {{"source", spec.bed_config_path}, {"cached", file}, {"settle", note.value("settle", nlohmann::json())}};
+    b.info = {{"source", spec.bed_config_path},
+              {"bed_config_file", to_json(file_provenance(spec.bed_path_given, spec.bed_config_path))},
+              {"cached", file},
+              {"settle", note.value("settle", nlohmann::json())}};
     return b;
   }
   const BedJobResult made = run_bed_job(job, make_contact_law(job.contact), progress);
   b.bed = made.bed;
-  b.info = {{"source", spec.bed_config_path}, {"built", file}, {"settle", settle_json(made.settle)}};
+  b.info = {{"source", spec.bed_config_path},
+            {"bed_config_file", to_json(file_provenance(spec.bed_path_given, spec.bed_config_path))},
+            {"built", file},
+            {"settle", settle_json(made.settle)}};
   store(b.bed, file, b.fingerprint, {{"settle", settle_json(made.settle)}, {"config", job.resolved}});
   return b;
 }

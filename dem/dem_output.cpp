@@ -79,8 +79,10 @@ nlohmann::json impact_result_json(const ImpactResult& r, std::size_t grains) {
                  {"angle_deg", rad_to_deg(r.angle_rad)},
                  {"gravity_mps2", r.gravity_mps2},
                  {"radius_m", R},
-                 {"mass_kg", r.mass_kg},
+                 {"simulated_mass_kg", r.simulated_mass_kg},
+                 {"mass_thickness_m", r.mass_thickness_m},
                  {"mass_per_length_kgpm", r.mass_per_length_kgpm},
+                 {"mass_convention", r.mass_convention},
                  {"launch_x_m", r.launch_x_m},
                  {"launch_advance_s", r.launch_advance_s}};
   j["max_depth_m"] = r.max_depth_m;
@@ -88,7 +90,7 @@ nlohmann::json impact_result_json(const ImpactResult& r, std::size_t grains) {
   j["final_depth_over_radius"] = r.final_depth_m / R;
   j["x_at_max_depth_m"] = r.x_at_max_depth_m;
   j["travel_after_max_depth_over_radius"] = (r.final_x_m - r.x_at_max_depth_m) / R;
-  j["first_contact_s"] = r.first_contact_s;
+  j["first_contact_time_s"] = r.first_contact_time_s;
   j["end_time_s"] = r.end_time_s;
   j["end_time_scaled"] = r.end_time_s / ts;
   if (r.outcome == Outcome::Ricochet) {
@@ -135,10 +137,10 @@ ScaledPath read_scaled_path(const std::string& file) {
 }
 
 void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m) {
-  std::string s = "t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm,fx_per_length_npm,fz_per_length_npm,contacts\n";
+  std::string s = "t_s,x_m,z_m,depth_m,fx_npm,fz_npm,torque_nmpm,fx_per_length_npm2,fz_per_length_npm2,contacts\n";
   for (const auto& q : r.samples) {
-    put(s, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", q.t_s, q.x_m, q.z_m, q.depth_m, q.fx_n, q.fz_n, q.torque_nm);
-    put(s, "%.9g,%.9g,%.4g\n", q.fx_n / length_m, q.fz_n / length_m, q.contacts);
+    put(s, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", q.t_s, q.x_m, q.z_m, q.depth_m, q.fx_npm, q.fz_npm, q.torque_nmpm);
+    put(s, "%.9g,%.9g,%.4g\n", q.fx_npm / length_m, q.fz_npm / length_m, q.contacts);
   }
   write_file_atomic(path, s);
 }

@@ -109,7 +109,7 @@ double clear_the_grains(const Bed& bed, DiscBody& d, double g) {
 void apply_verdict(const OutcomeVerdict& v, ImpactResult& r) {
   r.outcome = v.outcome;
   r.reason = v.reason;
-  r.first_contact_s = v.first_contact_s;
+  r.first_contact_time_s = v.first_contact_time_s;
   r.end_time_s = v.end_time_s;
   r.max_depth_m = v.max_depth_m;
   r.x_at_max_depth_m = v.x_at_max_depth_m;
@@ -177,12 +177,14 @@ ImpactResult run_impact(const Bed& bed, const ContactLaw& law, const ImpactSpec&
   r.launch_x_m = launch.nominal_x_m;
   const double advance = launch.advance_s;
   r.launch_advance_s = advance;
-  r.mass_kg = disc.mass_kg;
-  r.mass_per_length_kgpm = disc.mass_kg / per_metre_thickness(bed.mass_model, bed.thickness_m);
+  r.simulated_mass_kg = disc.mass_kg;
+  r.mass_thickness_m = per_metre_thickness(bed.mass_model, bed.thickness_m);
+  r.mass_per_length_kgpm = disc.mass_kg / r.mass_thickness_m;
+  r.mass_convention = mass_convention(bed.mass_model);
 
   const TimeStepChoice ts = impact_time_step(bed, law, spec);
   r.dt_s = ts.dt_s;
-  r.collision_duration_s = ts.contact_time_s;
+  r.collision_duration_s = ts.collision_duration_s;
   r.dt_warning = ts.warning;
 
   Simulation sim = make_simulation(bed, law, ts.dt_s, 0.0, spec.freeze);

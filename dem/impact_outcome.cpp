@@ -28,7 +28,7 @@ bool ImpactClassifier::update(const ProjectileState& s) {
   const double depth = s.z_m + R - geo_.surface_z_m;
   if (s.grain_contacts > 0 && !touched_) {
     touched_ = true;
-    verdict_.first_contact_s = s.t_s;
+    verdict_.first_contact_time_s = s.t_s;
   }
   if (depth > verdict_.max_depth_m) {
     verdict_.max_depth_m = depth;
@@ -91,7 +91,7 @@ bool ImpactClassifier::check_rest_excursion(const ProjectileState& s) {
     }
   }
   const Sample& start = window_.front();
-  if (!touched_ || start.t < verdict_.first_contact_s || start.t > s.t_s - window) return false;
+  if (!touched_ || start.t < verdict_.first_contact_time_s || start.t > s.t_s - window) return false;
   auto at = [this](const std::deque<std::uint64_t>& d) -> const Sample& {
     return window_[static_cast<std::size_t>(d.front() - front_index_)];
   };

@@ -30,15 +30,15 @@ IntrusionResult drive(Simulation& sim, const Bed& bed, Body& (Simulation::*get)(
     acc.t_s += sim.time_s();
     acc.x_m += b.x_m;
     acc.z_m += b.z_m;
-    acc.fx_n += b.fx_n;
-    acc.fz_n += b.fz_n;
-    acc.torque_nm += b.torque_nm;
+    acc.fx_npm += b.fx_n;  // [N] of the simulated body, divided by the thickness below
+    acc.fz_npm += b.fz_n;
+    acc.torque_nmpm += b.torque_nm;
     acc.contacts += b.grain_contacts;
     if (++in_window == n || s + 1 == total_steps) {
       const double w = 1.0 / in_window;
       const double wf = w / thickness;  // forces per metre of thickness
       IntrusionSample out{acc.t_s * w, acc.x_m * w, acc.z_m * w, acc.z_m * w - bed.surface_z_m,
-                          acc.fx_n * wf, acc.fz_n * wf, acc.torque_nm * wf, acc.contacts * w};
+                          acc.fx_npm * wf, acc.fz_npm * wf, acc.torque_nmpm * wf, acc.contacts * w};
       r.samples.push_back(out);
       acc = IntrusionSample{};
       in_window = 0;
@@ -73,7 +73,7 @@ IntrusionResult run_plate_intrusion(const Bed& bed, const ContactLaw& law, const
   IntrusionResult r = drive<PlateBody>(sim, bed, &Simulation::plate, k, spec.speed_mps, spec.travel_m,
                                        spec.sample_every_steps, cb);
   r.dt_s = ts.dt_s;
-  r.contact_time_s = ts.contact_time_s;
+  r.collision_duration_s = ts.collision_duration_s;
   r.dt_warning = ts.warning;
   return r;
 }
@@ -96,7 +96,7 @@ IntrusionResult run_disc_intrusion(const Bed& bed, const ContactLaw& law, const 
   IntrusionResult r = drive<DiscBody>(sim, bed, &Simulation::disc, k, spec.speed_mps, spec.travel_m,
                                       spec.sample_every_steps, cb);
   r.dt_s = ts.dt_s;
-  r.contact_time_s = ts.contact_time_s;
+  r.collision_duration_s = ts.collision_duration_s;
   r.dt_warning = ts.warning;
   return r;
 }
@@ -106,7 +106,7 @@ ForceSlope fit_force_slope(const IntrusionResult& r, double length_m, double lo,
   int n = 0;
   for (const auto& s : r.samples) {
     if (s.depth_m < lo || s.depth_m > hi) continue;
-    const double fx = s.fx_n / length_m, fz = s.fz_n / length_m;
+    const double fx = s.fx_npm / length_m, fz = s.fz_npm / length_m;
     sx += s.depth_m; sxx += s.depth_m * s.depth_m;
     sfx += fx; sfz += fz; sxfx += s.depth_m * fx; sxfz += s.depth_m * fz;
     ++n;

@@ -61,7 +61,9 @@ ImpactResult result_inputs(const nlohmann::json& m) {
   ImpactResult r;
   r.gravity_mps2 = number_at(m, "classifier", "gravity_mps2");
   r.radius_m = number_at(m, "projectile", "radius_m");
-  r.mass_kg = number_at(m, "projectile", "mass_kg");
+  r.simulated_mass_kg = number_at(m, "projectile", "simulated_mass_kg");
+  r.mass_thickness_m = number_at(m, "projectile", "mass_thickness_m");
+  r.mass_convention = m.at("projectile").at("mass_convention").get<std::string>();
   r.mass_per_length_kgpm = number_at(m, "projectile", "mass_per_length_kgpm");
   r.speed_mps = number_at(m, "launch", "speed_mps");
   r.froude = number_at(m, "launch", "froude");

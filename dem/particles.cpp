@@ -37,6 +37,10 @@ double per_metre_thickness(MassModel model, double thickness_m) {
   return model == MassModel::Slab ? thickness_m : 1.0;
 }
 
+const char* mass_convention(MassModel model) {
+  return model == MassModel::Sphere ? "sphere_monolayer" : "per_metre";
+}
+
 void Particles::reserve(std::size_t n) {
   for (auto* v : {&x_m, &z_m, &vx_mps, &vz_mps, &omega_radps, &phi_rad, &radius_m, &mass_kg,
                   &inv_mass, &inv_inertia, &fx_n, &fz_n, &torque_nm}) {

@@ -34,28 +34,28 @@ double shortest_contact_time_s(const ContactLaw& law, const Particles& grains, d
 TimeStepChoice choose_time_step(const ContactLaw& law, const Particles& grains, double v,
                                 double dt_given, double steps_per_contact) {
   TimeStepChoice c;
-  c.contact_time_s = shortest_contact_time_s(law, grains, v);
-  c.dt_s = dt_given > 0.0 ? dt_given : c.contact_time_s / steps_per_contact;
-  c.steps_per_contact = c.contact_time_s / c.dt_s;
-  if (c.dt_s > c.contact_time_s / 20.0) {
+  c.collision_duration_s = shortest_contact_time_s(law, grains, v);
+  c.dt_s = dt_given > 0.0 ? dt_given : c.collision_duration_s / steps_per_contact;
+  c.steps_per_contact = c.collision_duration_s / c.dt_s;
+  if (c.dt_s > c.collision_duration_s / 20.0) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "time step %.3g s is larger than t_c/20 (t_c = %.3g s at %.3g m/s): contacts are "
                   "resolved with only %.1f steps",
-                  c.dt_s, c.contact_time_s, v, c.steps_per_contact);
+                  c.dt_s, c.collision_duration_s, v, c.steps_per_contact);
     c.warning = buf;
   }
   return c;
 }
 
 void enforce_time_step(const TimeStepChoice& c, bool allow_coarse) {
-  if (allow_coarse || c.dt_s <= c.contact_time_s / 5.0) return;
+  if (allow_coarse || c.dt_s <= c.collision_duration_s / 5.0) return;
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "time.dt_s = %.6g: larger than t_c/5 = %.3g s (t_c = %.3g s, the Hertz contact time of the smallest "
                 "grains at the run's largest speed), so a contact would take %.2g steps; use a smaller dt, 0 for "
                 "t_c/steps_per_contact, or set time.allow_coarse_dt to run it anyway",
-                c.dt_s, c.contact_time_s / 5.0, c.contact_time_s, c.steps_per_contact);
+                c.dt_s, c.collision_duration_s / 5.0, c.collision_duration_s, c.steps_per_contact);
   throw ConfigError("time.dt_s", buf);
 }
 

@@ -158,7 +158,7 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
     s = detail::fly(s, tf);
     s.z = -1.0;  // exactly touching
     t += tf;
-    if (res.contact_time_scaled < 0) res.contact_time_scaled = t;
+    if (res.first_contact_time_scaled < 0) res.first_contact_time_scaled = t;
     run.event("surface_entry", t, s);
     run.sample(t, s);
 
@@ -241,7 +241,7 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
 
   res.end_time_scaled = t;
   res.final_state = s;
-  if (res.outcome != Outcome::Ricochet && res.contact_time_scaled >= 0) run.note_depth(t, s);
+  if (res.outcome != Outcome::Ricochet && res.first_contact_time_scaled >= 0) run.note_depth(t, s);
   const detail::StepperCounts c1 = m.stepper->counts();
   res.stats.steps = c1.steps - c0.steps;
   res.stats.rhs_evals = c1.rhs_evals - c0.rhs_evals;

@@ -1,6 +1,8 @@
 #include "drft/solver/impact_config.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 #include "drft/common/config_reader.hpp"
 #include "drft/common/units.hpp"
@@ -8,7 +10,15 @@
 
 namespace drft {
 
-Projectile read_projectile(ConfigReader& r) {
+namespace {
+
+std::string medium_label(const Medium& m) {
+  return "medium \"" + m.name + "\"" + (m.file ? " (" + m.file->path_given + ")" : std::string());
+}
+
+}  // namespace
+
+Projectile read_projectile(ConfigReader& r, const Medium& medium) {
   Projectile p;
   p.radius_m = r.number("radius_m", p.radius_m, Range::open(0.0, 100.0, "m"));
   const auto density = r.optional_number("density_kgpm3", Range::open(0.0, 1e6, "kg/m^3"));
@@ -16,10 +26,56 @@ Projectile read_projectile(ConfigReader& r) {
   if (density && mass) {
     r.fail("mass_per_length_kgpm", "give either density_kgpm3 or mass_per_length_kgpm, not both");
   }
-  const double rho = density.value_or(2500.0);
-  p.mass_per_length_kgpm = mass ? *mass : rho * kPi * p.radius_m * p.radius_m;
+  std::optional<ProjectileConvention> given_convention;
+  if (r.has("mass_convention")) {
+    given_convention = projectile_convention_from_string(
+        r.choice("mass_convention", "per_metre", {"per_metre", "sphere_monolayer"}));
+    if (!mass) {
+      r.fail("mass_convention", "qualifies projectile.mass_per_length_kgpm, which is not given (with "
+                                "density_kgpm3 the mass follows the medium's projectile_convention)");
+    }
+  }
   p.inertia_factor = r.number("inertia_factor", 0.5, Range::open_closed(0.0, 1.0));
   r.finish();
+
+  const ProjectileConvention want = medium.projectile_convention;
+  p.mass_convention = want;
+  if (!mass) {
+    // A material density: the mass in the medium's own convention (exact).
+    p.density_kgpm3 = density.value_or(2500.0);
+    p.mass_per_length_kgpm = projectile_mass(want, p.radius_m, p.density_kgpm3);
+    p.mass_rule = want == ProjectileConvention::SphereMonolayer ? "4/3 pi R^3 density_kgpm3 (sphere_monolayer)"
+                                                                : "pi R^2 density_kgpm3 (per_metre)";
+    return p;
+  }
+  p.given_mass_per_length_kgpm = *mass;
+  if (!given_convention) {
+    if (want == ProjectileConvention::PerMetre) {
+      p.given_mass_convention = ProjectileConvention::PerMetre;
+      p.mass_per_length_kgpm = *mass;
+      p.mass_rule = "as given (per_metre)";
+      return p;
+    }
+    // A bare mass with a sphere-monolayer medium: which mass is it? Refuse to guess.
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.6g", convert_projectile_mass(*mass, ProjectileConvention::PerMetre,
+                                                                   ProjectileConvention::SphereMonolayer, p.radius_m));
+    r.fail("mass_per_length_kgpm",
+           medium_label(medium) + " has projectile_convention \"sphere_monolayer\" (forces per monolayer of 2D "
+           "spheres), so the projectile mass must be the sphere mass 4/3 pi R^3 rho_p; set "
+           "projectile.mass_convention = \"sphere_monolayer\" if this is that mass, or \"per_metre\" if it is "
+           "the disc mass per metre pi R^2 rho_p (it is then converted to 4/3 R m = " + std::string(buf) +
+           " kg), or give projectile.density_kgpm3 instead");
+  }
+  p.given_mass_convention = *given_convention;
+  p.mass_per_length_kgpm = convert_projectile_mass(*mass, *given_convention, want, p.radius_m);
+  if (*given_convention == want) {
+    p.mass_rule = std::string("as given (") + to_string(want) + ")";
+  } else {
+    p.mass_rule = want == ProjectileConvention::SphereMonolayer
+                      ? "4/3 R mass_per_length_kgpm (per_metre -> sphere_monolayer)"
+                      : "3/(4 R) mass_per_length_kgpm (sphere_monolayer -> per_metre)";
+  }
   return p;
 }
 
@@ -115,15 +171,15 @@ ImpactSpec read_impact_config(const Json& root, const std::string& config_dir) {
   r.string("description", "");
   const Json* g = r.raw("gravity");
   spec.gravity_mps2 = g ? read_gravity(*g, "gravity") : 9.81;
+  const Json* med = r.raw("medium");
+  spec.medium = resolve_medium(med ? *med : Json("generic_li2013"), "medium", config_dir);
   if (auto p = r.optional_object("projectile")) {
-    spec.projectile = read_projectile(*p);
+    spec.projectile = read_projectile(*p, spec.medium);
   } else {
     const Json empty = Json::object();
     ConfigReader e(empty, "projectile");
-    spec.projectile = read_projectile(e);
+    spec.projectile = read_projectile(e, spec.medium);
   }
-  const Json* med = r.raw("medium");
-  spec.medium = resolve_medium(med ? *med : Json("generic_li2013"), "medium", config_dir);
   ConfigReader launch = r.object("launch");
   spec.launch = read_launch(launch, spec.gravity_mps2, spec.projectile.radius_m);
   const Json empty = Json::object();
@@ -143,7 +199,20 @@ ImpactSpec read_impact_config(const Json& root, const std::string& config_dir) {
 
 Json projectile_to_json(const Projectile& p) {
   return {{"radius_m", p.radius_m}, {"mass_per_length_kgpm", p.mass_per_length_kgpm},
-          {"inertia_factor", p.inertia_factor}};
+          {"mass_convention", to_string(p.mass_convention)}, {"inertia_factor", p.inertia_factor}};
+}
+
+Json projectile_mass_json(const Projectile& p, const Medium& medium) {
+  Json j = {{"mass_per_length_kgpm", p.mass_per_length_kgpm},
+            {"mass_convention", to_string(p.mass_convention)},
+            {"medium_projectile_convention", to_string(medium.projectile_convention)},
+            {"rule", p.mass_rule},
+            {"density_kgpm3", p.density_kgpm3 > 0 ? Json(p.density_kgpm3) : Json(nullptr)},
+            {"given_mass_per_length_kgpm",
+             p.given_mass_per_length_kgpm > 0 ? Json(p.given_mass_per_length_kgpm) : Json(nullptr)},
+            {"given_mass_convention",
+             p.given_mass_per_length_kgpm > 0 ? Json(to_string(p.given_mass_convention)) : Json(nullptr)}};
+  return j;
 }
 
 Json solver_options_to_json(const SolverOptions& s) {

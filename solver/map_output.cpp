@@ -1,6 +1,7 @@
 #include "drft/solver/map_output.hpp"
 
 #include "drft/common/metadata.hpp"
+#include "drft/solver/impact_config.hpp"
 
 namespace drft {
 
@@ -59,6 +60,8 @@ nlohmann::json map_summary_json(const MapSpec& spec, const MapGrid& grid, const 
   j["grid"] = grid_json(spec, grid);
   j["counts"] = counts_json(grid, result);
   j["timings"] = timings_json(result, info);
+  j["projectile_mass"] = projectile_mass_json(spec.base.projectile, spec.base.medium);
+  j["medium_file"] = medium_file_json(spec.base.medium);
   j["config"] = map_spec_to_json(spec);
   j["metadata"] = run_metadata();
   return j;

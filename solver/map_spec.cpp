@@ -33,10 +33,10 @@ MapSpec read_map_config(const Json& root, const std::string& config_dir, bool fo
   const Json empty = Json::object();
   r.string("description", "");
   read_map_gravities(r.raw("gravity"), spec);
-  ConfigReader proj = sub_or_empty(r, "projectile", empty);
-  spec.base.projectile = read_projectile(proj);
   const Json* med = r.raw("medium");
   spec.base.medium = resolve_medium(med ? *med : Json("generic_li2013"), "medium", config_dir);
+  ConfigReader proj = sub_or_empty(r, "projectile", empty);
+  spec.base.projectile = read_projectile(proj, spec.base.medium);
   ConfigReader solver = sub_or_empty(r, "solver", empty);
   spec.base.solver = read_solver_options(solver);
   ConfigReader outcome = sub_or_empty(r, "outcome", empty);

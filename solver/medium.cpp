@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "drft/common/config_reader.hpp"
 #include "drft/common/units.hpp"
@@ -97,10 +99,34 @@ AlphaModel read_alpha(ConfigReader& alpha) {
 
 }  // namespace
 
+const char* to_string(ProjectileConvention c) {
+  return c == ProjectileConvention::SphereMonolayer ? "sphere_monolayer" : "per_metre";
+}
+
+std::optional<ProjectileConvention> projectile_convention_from_string(const std::string& s) {
+  if (s == "per_metre") return ProjectileConvention::PerMetre;
+  if (s == "sphere_monolayer") return ProjectileConvention::SphereMonolayer;
+  return std::nullopt;
+}
+
+double projectile_mass(ProjectileConvention c, double radius_m, double density_kgpm3) {
+  const double disc = kPi * radius_m * radius_m * density_kgpm3;
+  return c == ProjectileConvention::SphereMonolayer ? 4.0 / 3.0 * radius_m * disc : disc;
+}
+
+double convert_projectile_mass(double mass, ProjectileConvention from, ProjectileConvention to, double radius_m) {
+  if (from == to) return mass;
+  return to == ProjectileConvention::SphereMonolayer ? 4.0 / 3.0 * radius_m * mass : 0.75 * mass / radius_m;
+}
+
 Medium read_medium(ConfigReader& r) {
   Medium m;
   m.name = r.string("name", "unnamed");
   r.string("description", "");
+  m.projectile_convention =
+      r.choice("projectile_convention", "per_metre", {"per_metre", "sphere_monolayer"}) == "sphere_monolayer"
+          ? ProjectileConvention::SphereMonolayer
+          : ProjectileConvention::PerMetre;
   ConfigReader alpha = r.object("alpha");
   m.alpha = read_alpha(alpha);
   m.lambda = r.number("lambda", 1.0, Range::non_negative());
@@ -111,11 +137,21 @@ Medium read_medium(ConfigReader& r) {
 }
 
 Medium load_medium_file(const std::string& file) {
-  const Json j = load_json_file(file);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(file, file + ": cannot open file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(file, file + ": read error");
+  const std::string bytes = ss.str();
+  const Json j = parse_json_text(bytes, file);  // the hash below is of exactly the bytes parsed
   ConfigReader r(j, "");
   try {
     Medium m = read_medium(r);
     m.source = file;
+    std::error_code ec;
+    const std::filesystem::path abs = std::filesystem::absolute(file, ec);
+    m.file = FileProvenance{file, (ec ? std::filesystem::path(file) : abs).lexically_normal().string(),
+                            fnv1a64_hex(bytes)};
     return m;
   } catch (const ConfigError& e) {
     throw ConfigError(file, file + ": " + e.what());
@@ -150,7 +186,11 @@ Medium resolve_medium(const Json& value, const std::string& json_path, const std
   }
   for (const auto& c : candidates) {
     std::error_code ec;
-    if (fs::is_regular_file(c, ec)) return load_medium_file(c.lexically_normal().string());
+    if (fs::is_regular_file(c, ec)) {
+      Medium m = load_medium_file(c.lexically_normal().string());
+      m.file->path_given = name;
+      return m;
+    }
   }
   throw ConfigError(json_path, json_path + " = \"" + name + "\": medium file not found (looked relative to " +
                                    (config_dir.empty() ? std::string(".") : config_dir) +
@@ -196,10 +236,13 @@ Json medium_to_json(const Medium& m) {
     alpha["interpolation"] = t.bicubic() ? "bicubic" : "bilinear";
   }
   return {{"name", m.name},
+          {"projectile_convention", to_string(m.projectile_convention)},
           {"alpha", alpha},
           {"lambda", m.lambda},
           {"bulk_density_kgpm3", m.bulk_density_kgpm3},
           {"provenance", m.provenance}};
 }
+
+Json medium_file_json(const Medium& m) { return m.file ? to_json(*m.file) : Json(nullptr); }
 
 }  // namespace drft

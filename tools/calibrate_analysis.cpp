@@ -65,10 +65,10 @@ const RunAnalysis* find_run(const std::vector<RunAnalysis>& runs, const std::str
   return nullptr;
 }
 
-// Projectile mass per the bed's convention (what the DRFT must use with this medium).
-double projectile_mass(const std::string& mass_model, double radius, double density) {
-  return mass_model == "sphere" ? 4.0 / 3.0 * kPi * radius * radius * radius * density
-                                : kPi * radius * radius * density;
+// The projectile convention of a medium measured on a bed of this mass model: sphere masses give
+// forces per monolayer of 2D spheres, slab and disc masses forces per metre of thickness.
+ProjectileConvention convention_of(const std::string& mass_model) {
+  return mass_model == "sphere" ? ProjectileConvention::SphereMonolayer : ProjectileConvention::PerMetre;
 }
 
 FourierCoefficients to_coefficients(const calib::FourierFit& f) {
@@ -239,7 +239,7 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
       for (const auto& s : a.run->samples) {
         if (w.speed_mps * s.t_s < w.skip_travel_m || s.depth_m < w.depth_lo_m || s.depth_m > w.depth_hi_m) continue;
         // Upward force per length minus the quasi-static line (slope alpha fixed, with its intercept).
-        const double f_up = -s.fz_n / L;
+        const double f_up = -s.fz_npm / L;
         const double f_qs = -(qs->alpha.fz.intercept + qs->alpha.fz.slope * s.depth_m);
         excess.push_back(f_up - f_qs);
       }
@@ -277,7 +277,8 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
   const double zeta0 = c.generic.zeta0_kgpm3;
   const double lambda_value = c.lambda.valid ? std::max(0.0, c.lambda.lambda) : 1.0;
   const double Rp = spec.projectile.radius_m;
-  const double mp = projectile_mass(main.mass_model, Rp, spec.projectile.density_kgpm3);
+  const ProjectileConvention convention = convention_of(main.mass_model);
+  const double mp = projectile_mass(convention, Rp, spec.projectile.density_kgpm3);
   json coeffs = json::object();
   for (const auto& t : c.generic.z_terms) coeffs[t.name] = {{"value", num(t.normalised)}, {"se", num(t.normalised_se)}};
   for (const auto& t : c.generic.x_terms) coeffs[t.name] = {{"value", num(t.normalised)}, {"se", num(t.normalised_se)}};
@@ -309,11 +310,14 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
            : "grain mass per bed area with unit-thickness disc masses (phi rho_s, physics.md D7)"},
       {"projectile_mass_convention",
        main.mass_model == "sphere"
-           ? "Use with a DRFT projectile whose mass_per_length_kgpm equals the DEM projectile's SPHERE mass 4/3 pi R^3 "
-             "rho_p (numerically, kg per monolayer), so that Pi_q = zeta0 R^2 / m matches the DEM"
-           : "Use with the DEM projectile's disc mass per metre, pi R^2 rho_p (physics.md D7)"},
+           ? "projectile_convention sphere_monolayer: the DRFT projectile's mass is the DEM projectile's SPHERE mass "
+             "4/3 pi R^3 rho_p (numerically, kg per monolayer), so that Pi_q = zeta0 R^2 / m matches the DEM; drft "
+             "run computes it from projectile.density_kgpm3 (docs/calibration.md section 2)"
+           : "projectile_convention per_metre: the DRFT projectile's mass is the disc mass per metre, pi R^2 rho_p "
+             "(physics.md D16)"},
       {"projectile", {{"radius_m", Rp}, {"density_kgpm3", spec.projectile.density_kgpm3},
                       {"mass_per_length_kgpm", mp},
+                      {"mass_convention", to_string(convention)},
                       {"pi_q", num(zeta0 * Rp * Rp / mp)},
                       {"pi_i", num(lambda_value * main.bulk_density_kgpm3 * Rp * Rp / mp)}}},
       {"wall_seconds", wall_seconds},
@@ -323,6 +327,7 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
   c.medium.alpha = AlphaModel::fourier(zeta0, to_coefficients(c.generic));
   c.medium.lambda = lambda_value;
   c.medium.bulk_density_kgpm3 = main.bulk_density_kgpm3;
+  c.medium.projectile_convention = convention;
   c.medium.provenance = prov;
 
   // Tabulated model from the raw grid (needs a full rectangular grid spanning [-90, 90]).
@@ -343,6 +348,7 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
       c.table_medium.alpha = AlphaModel::table(t);
       c.table_medium.lambda = lambda_value;
       c.table_medium.bulk_density_kgpm3 = main.bulk_density_kgpm3;
+      c.table_medium.projectile_convention = convention;
       json tp = prov;
       tp["alpha_model"] = "raw measured alpha0 table (bilinear), same runs as the Fourier medium";
       c.table_medium.provenance = tp;
@@ -366,12 +372,12 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
     j["fit_samples"] = a.alpha.samples;
     j["fit_depth_range_m"] = {num(a.alpha.depth_lo_m), num(a.alpha.depth_hi_m)};
     if (a.alpha.constant_depth) {
-      j["mean_fx_per_length"] = mean_json(a.alpha.mx);
-      j["mean_fz_per_length"] = mean_json(a.alpha.mz);
+      j["mean_fx_per_length_npm2"] = mean_json(a.alpha.mx);
+      j["mean_fz_per_length_npm2"] = mean_json(a.alpha.mz);
       j["depth_m"] = num(a.alpha.mean_depth_m);
     } else {
-      j["fit_fx_per_length"] = line_json(a.alpha.fx);
-      j["fit_fz_per_length"] = line_json(a.alpha.fz);
+      j["fit_fx_per_length_npm2"] = line_json(a.alpha.fx);  // against depth [m]: slope in N/m^3
+      j["fit_fz_per_length_npm2"] = line_json(a.alpha.fz);
     }
     j["inertial_number_max"] = num(a.inertial_max);
     j["inertial_number_mean"] = num(a.inertial_mean);

@@ -102,8 +102,8 @@ void plot_force_depth(const Calibration& c, const CalibrationSpec& spec, const s
     for (const auto& q : smp) {
       zlo = std::min(zlo, q.depth_m * 1e3);
       zhi = std::max(zhi, q.depth_m * 1e3);
-      flo = std::min({flo, -q.fz_n / L, -q.fx_n / L});
-      fhi = std::max({fhi, -q.fz_n / L, -q.fx_n / L});
+      flo = std::min({flo, -q.fz_npm / L, -q.fx_npm / L});
+      fhi = std::max({fhi, -q.fz_npm / L, -q.fx_npm / L});
     }
     if (zhi - zlo < 1e-3) {
       zlo -= 1;
@@ -126,7 +126,7 @@ void plot_force_depth(const Calibration& c, const CalibrationSpec& spec, const s
     for (int comp = 0; comp < 2; ++comp) {
       for (const auto& q : smp) {
         const bool in = w.speed_mps * q.t_s >= w.skip_travel_m && q.depth_m >= w.depth_lo_m && q.depth_m <= w.depth_hi_m;
-        const double v = comp == 0 ? -q.fz_n / L : -q.fx_n / L;
+        const double v = comp == 0 ? -q.fz_npm / L : -q.fx_npm / L;
         if (comp == 0) cairo_set_source_rgba(g, 0.1, 0.3, 0.9, in ? 0.9 : 0.3);
         else cairo_set_source_rgba(g, 0.9, 0.2, 0.1, in ? 0.9 : 0.3);
         cairo_arc(g, f.px(q.depth_m * 1e3), f.py(v), in ? 1.6 : 1.0, 0, 2 * kPi);

@@ -98,12 +98,12 @@ json samples_json(const std::vector<dem::IntrusionSample>& s) {
     x.push_back(q.x_m);
     z.push_back(q.z_m);
     d.push_back(q.depth_m);
-    fx.push_back(q.fx_n);
-    fz.push_back(q.fz_n);
-    tq.push_back(q.torque_nm);
+    fx.push_back(q.fx_npm);
+    fz.push_back(q.fz_npm);
+    tq.push_back(q.torque_nmpm);
     c.push_back(q.contacts);
   }
-  return {{"t_s", t}, {"x_m", x}, {"z_m", z}, {"depth_m", d}, {"fx_n", fx}, {"fz_n", fz}, {"torque_nm", tq},
+  return {{"t_s", t}, {"x_m", x}, {"z_m", z}, {"depth_m", d}, {"fx_npm", fx}, {"fz_npm", fz}, {"torque_nmpm", tq},
           {"contacts", c}};
 }
 
@@ -112,14 +112,14 @@ std::vector<dem::IntrusionSample> samples_from_json(const json& j) {
   const std::size_t n = j.at("t_s").size();
   for (std::size_t i = 0; i < n; ++i) {
     dem::IntrusionSample q;
-    q.t_s = j["t_s"][i];
-    q.x_m = j["x_m"][i];
-    q.z_m = j["z_m"][i];
-    q.depth_m = j["depth_m"][i];
-    q.fx_n = j["fx_n"][i];
-    q.fz_n = j["fz_n"][i];
-    q.torque_nm = j["torque_nm"][i];
-    q.contacts = j["contacts"][i];
+    q.t_s = j.at("t_s").at(i);  // at(): a file of an older version (other names) throws and is run again
+    q.x_m = j.at("x_m").at(i);
+    q.z_m = j.at("z_m").at(i);
+    q.depth_m = j.at("depth_m").at(i);
+    q.fx_npm = j.at("fx_npm").at(i);
+    q.fz_npm = j.at("fz_npm").at(i);
+    q.torque_nmpm = j.at("torque_nmpm").at(i);
+    q.contacts = j.at("contacts").at(i);
     out.push_back(q);
   }
   return out;

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
+#include "drft/common/file_provenance.hpp"
 #include "drft/common/interrupt.hpp"
 #include "drft/common/metadata.hpp"
 #include "drft/common/progress.hpp"
@@ -123,6 +124,7 @@ template <class Job, class Callbacks, class Check>
 Bed prepare_run(const Job& job, const ContactLaw& law, const JobOptions& opts, nlohmann::json& summary,
                 FrameWriter& fw, Callbacks& cb, const Check& check) {
   Bed bed = load_bed(job.bed_path);
+  summary["bed_file"] = to_json(file_provenance(job.bed_path_given, job.bed_path));
   check(bed);
   ensure_directory(opts.out_dir);
   maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
@@ -246,12 +248,12 @@ int run_intrude(const JobOptions& opts) {
   write_force_log_csv(opts.out_dir + "/force_log.csv", r, length);
   summary["body"] = job.plate ? "plate" : "disc";
   summary["samples"] = r.samples.size();
-  summary["time_step"] = {{"dt_s", r.dt_s}, {"collision_duration_s", r.contact_time_s}};
+  summary["time_step"] = {{"dt_s", r.dt_s}, {"collision_duration_s", r.collision_duration_s}};
   summary["stats"] = {{"steps", r.steps}, {"grains", bed.grains.size()}, {"wall_seconds", r.wall_seconds}};
   if (job.fit_depth_m) {
     const ForceSlope f = fit_force_slope(r, length, job.fit_depth_m->first, job.fit_depth_m->second);
-    summary["fit"] = {{"dfx_per_length_ddepth_npm2", f.dfx_per_length_ddepth},
-                      {"dfz_per_length_ddepth_npm2", f.dfz_per_length_ddepth},
+    summary["fit"] = {{"dfx_per_length_ddepth_npm3", f.dfx_per_length_ddepth},
+                      {"dfz_per_length_ddepth_npm3", f.dfz_per_length_ddepth},
                       {"samples", f.samples}};
   }
   summary["config"] = job.resolved;
@@ -259,8 +261,8 @@ int run_intrude(const JobOptions& opts) {
   write_file_atomic(opts.out_dir + "/summary.json", summary.dump(2) + "\n");
   if (!opts.quiet) {
     const auto& last = r.samples.back();
-    std::printf("intrude (%s): %zu samples, final depth %.4g m, force (%.4g, %.4g) N, %lld steps, %.3g s wall\n",
-                job.plate ? "plate" : "disc", r.samples.size(), last.depth_m, last.fx_n, last.fz_n,
+    std::printf("intrude (%s): %zu samples, final depth %.4g m, force (%.4g, %.4g) N per metre of thickness, %lld steps, %.3g s wall\n",
+                job.plate ? "plate" : "disc", r.samples.size(), last.depth_m, last.fx_npm, last.fz_npm,
                 static_cast<long long>(r.steps), r.wall_seconds);
     std::printf("  wrote %s/summary.json and %s/force_log.csv\n", opts.out_dir.c_str(), opts.out_dir.c_str());
   }

@@ -30,6 +30,11 @@ int run_once(const JobOptions& opts) {
                 r.end_time_scaled * time_scale(spec.gravity_mps2, R), r.stats.rhs_evals,
                 r.stats.wall_seconds * 1e3);
     if (r.outcome == Outcome::Unresolved) std::printf("  unresolved: %s\n", r.reason.c_str());
+    if (spec.projectile.mass_convention != ProjectileConvention::PerMetre ||
+        spec.projectile.given_mass_convention != spec.projectile.mass_convention) {
+      std::printf("  projectile mass %.6g (%s, medium %s): %s\n", spec.projectile.mass_per_length_kgpm,
+                  to_string(spec.projectile.mass_convention), spec.medium.name.c_str(), spec.projectile.mass_rule.c_str());
+    }
     std::printf("  wrote %s/summary.json and %s/trajectory.csv\n", opts.out_dir.c_str(), opts.out_dir.c_str());
   }
   if (is_run_failure(r)) return kExitRuntime;

@@ -48,7 +48,7 @@ dem_case() {  # CASE
 drft_case() {  # CASE MEDIUM PREFIX
   local fr="${1%_*}" a="${1#*_}"
   "$drft" run "$root/data/configs/paper_example.json" -o "$out/$3_$1" -q --set "medium=$2" \
-    --set "projectile={\"radius_m\":$radius,\"mass_per_length_kgpm\":$sphere_mass,\"inertia_factor\":0.4}" \
+    --set "projectile={\"radius_m\":$radius,\"mass_per_length_kgpm\":$sphere_mass,\"mass_convention\":\"sphere_monolayer\",\"inertia_factor\":0.4}" \
     --set "launch.froude=$fr" --set "launch.angle_deg=$a" --set gravity=earth
 }
 

@@ -61,6 +61,9 @@ TEST_F(CalibrationCli, QuickCalibrationGivesPositiveZetaWithUncertainty) {
   EXPECT_EQ(m["alpha"]["model"], "fourier");
   EXPECT_GT(m["bulk_density_kgpm3"].get<double>(), 0.0);
   EXPECT_TRUE(m["provenance"].contains("projectile_mass_convention"));
+  // A sphere-mass bed measures forces per monolayer of 2D spheres: the medium says so.
+  EXPECT_EQ(m["projectile_convention"], "sphere_monolayer");
+  EXPECT_EQ(m["provenance"]["projectile"]["mass_convention"], "sphere_monolayer");
   EXPECT_TRUE(m["provenance"].contains("metadata"));
   const json c = read_json(work_ / "calibration.json");
   EXPECT_EQ(c["runs"].size(), 9u + 2u);  // 3 x 3 grid + 2 lambda runs
@@ -124,6 +127,28 @@ TEST_F(CalibrationCli, MediumLoadsInTheSolverAndRoundTrips) {
   EXPECT_EQ((*echoed)["lambda"], file["lambda"]);
   EXPECT_EQ((*echoed)["bulk_density_kgpm3"], file["bulk_density_kgpm3"]);
   EXPECT_EQ((*echoed)["provenance"], file["provenance"]);
+  EXPECT_EQ((*echoed)["projectile_convention"], file["projectile_convention"]);
+}
+
+// The trap: the usual projectile (density_kgpm3, R = 8.08 mm) with the calibrated medium. Its
+// mass is the sphere mass 4/3 pi R^3 rho_p (the medium's convention), not the disc mass per metre
+// pi R^2 rho_p that sank 146 R; and a bare mass is refused with the key to set.
+TEST_F(CalibrationCli, CalibratedMediumGetsTheSphereMassOrStops) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path medium = work_ / "quick_medium.json";
+  const fs::path out = work_ / "run_trap";
+  const CliRun r = drft("run " + cfg("paper_example.json") + " -o " + out.string() + " --set medium=" + medium.string() + " -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = read_json(out / "summary.json");
+  const double R = 0.00808, rho = 2500.0, pi = 3.14159265358979323846;
+  EXPECT_NEAR(s["config"]["projectile"]["mass_per_length_kgpm"].get<double>(), 4.0 / 3.0 * pi * R * R * R * rho,
+              1e-12 * 4.0 / 3.0 * pi * R * R * R * rho);
+  EXPECT_EQ(s["config"]["projectile"]["mass_convention"], "sphere_monolayer");
+  const CliRun bare = drft("run " + cfg("paper_example.json") + " -o " + (work_ / "run_bare").string() +
+                           " --set medium=" + medium.string() +
+                           " --set 'projectile={\"radius_m\":0.00808,\"mass_per_length_kgpm\":0.5128}' -q");
+  EXPECT_EQ(bare.status, 2);
+  EXPECT_NE(bare.err.find("set projectile.mass_convention"), std::string::npos) << bare.err;
 }
 
 // The shipped medium must be the product of the shipped config (tools/check_calibration.sh re-makes it

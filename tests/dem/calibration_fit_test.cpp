@@ -75,8 +75,8 @@ TEST(CalibrationPlate, SignConventionOfAHorizontalPlatePushedDown) {
     drft::dem::IntrusionSample q;
     q.t_s = i * 0.03;
     q.depth_m = v * q.t_s;
-    q.fz_n = -3e4 * q.depth_m * L;
-    q.fx_n = 0.5e4 * q.depth_m * L;  // pushed toward +x by the grains: alpha_x < 0
+    q.fz_npm = -3e4 * q.depth_m * L;
+    q.fx_npm = 0.5e4 * q.depth_m * L;  // pushed toward +x by the grains: alpha_x < 0
     s.push_back(q);
   }
   PlateWindow w;
@@ -93,8 +93,8 @@ TEST(CalibrationPlate, SignConventionOfAHorizontalPlatePushedDown) {
   // Horizontal run at a fixed depth: alpha = -<F/L> / depth.
   for (auto& q : s) {
     q.depth_m = 0.02;
-    q.fx_n = -1e4 * 0.02 * L;  // drag against +x motion
-    q.fz_n = -2e4 * 0.02 * L;
+    q.fx_npm = -1e4 * 0.02 * L;  // drag against +x motion
+    q.fz_npm = -2e4 * 0.02 * L;
   }
   PlateWindow h;
   h.depth_lo_m = -1;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -51,13 +53,45 @@ TEST(DemCli, BedImpactIntrudeEndToEnd) {
   EXPECT_TRUE(imp["outcome"] == "ricochet" || imp["outcome"] == "roll_out" || imp["outcome"] == "full_stop" ||
               imp["outcome"] == "unresolved");
   EXPECT_NEAR(imp["inputs"]["froude"].get<double>(), 10.0, 1e-9);
+  // One name, one meaning, unit in the name (docs/architecture.md "Output names and provenance").
+  for (const char* key : {"simulated_mass_kg", "mass_thickness_m", "mass_per_length_kgpm", "mass_convention"}) {
+    EXPECT_TRUE(imp["inputs"].contains(key)) << key;
+  }
+  EXPECT_FALSE(imp["inputs"].contains("mass_kg"));
+  EXPECT_TRUE(imp.contains("first_contact_time_s"));
+  EXPECT_FALSE(imp.contains("first_contact_s"));
+  EXPECT_DOUBLE_EQ(imp["inputs"]["mass_per_length_kgpm"].get<double>(),
+                   imp["inputs"]["simulated_mass_kg"].get<double>() / imp["inputs"]["mass_thickness_m"].get<double>());
+  EXPECT_EQ(imp["inputs"]["mass_convention"], summary["bed"]["mass_model"] == "sphere" ? "sphere_monolayer" : "per_metre");
+  // Provenance of the bed: the path as given, absolute, and FNV-1a 64 of its bytes (computed here).
+  {
+    std::ifstream in(bed, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char ch : bytes.str()) {
+      h ^= ch;
+      h *= 0x100000001b3ULL;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    EXPECT_EQ(imp["bed_file"]["path_given"], bed);
+    EXPECT_EQ(imp["bed_file"]["path_absolute"], fs::absolute(bed).lexically_normal().string());
+    EXPECT_EQ(imp["bed_file"]["content_fnv1a64"], hex);
+  }
   EXPECT_TRUE(fs::exists(out / "impact" / "frames" / "frame_000000.dump"));
   EXPECT_TRUE(fs::exists(out / "impact" / "frames" / "frame_000000.vtk"));
 
   r = drft("dem intrude " + cfg("dem_intrude.json") + " -o " + (out / "intrude").string() + " --set bed=" + bed +
            " --set plate.travel_m=0.004 --set plate.speed_mps=0.1 -q");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(first_line(out / "intrude" / "force_log.csv").rfind("t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm", 0), 0u);
+  EXPECT_EQ(first_line(out / "intrude" / "force_log.csv"),
+            "t_s,x_m,z_m,depth_m,fx_npm,fz_npm,torque_nmpm,fx_per_length_npm2,fz_per_length_npm2,contacts");
+  const auto intr = nlohmann::json::parse(std::ifstream(out / "intrude" / "summary.json"));
+  EXPECT_TRUE(intr["time_step"].contains("collision_duration_s"));
+  EXPECT_TRUE(intr["fit"].contains("dfz_per_length_ddepth_npm3"));
+  EXPECT_FALSE(intr["fit"].contains("dfz_per_length_ddepth_npm2"));
+  EXPECT_EQ(intr["bed_file"]["path_given"], bed);
   fs::remove_all(out);
 }
 

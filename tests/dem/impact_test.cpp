@@ -176,8 +176,8 @@ TEST(PlateIntrusion, PlateInEmptySpaceFeelsNoForce) {
   p.speed_mps = 0.05;
   const IntrusionResult r = run_plate_intrusion(empty, law(), p);
   for (const auto& s : r.samples) {
-    EXPECT_EQ(s.fx_n, 0.0);
-    EXPECT_EQ(s.fz_n, 0.0);
+    EXPECT_EQ(s.fx_npm, 0.0);
+    EXPECT_EQ(s.fz_npm, 0.0);
   }
 }
 
@@ -193,8 +193,8 @@ TEST(PlateIntrusion, HorizontalPlatePushedDownFeelsGrowingUpwardForce) {
   EXPECT_NEAR(r.samples.back().depth_m, p.travel_m + r.samples.front().depth_m, 2 * kD);
   double first = 0.0, second = 0.0;
   const std::size_t n = r.samples.size();
-  for (std::size_t k = 0; k < n / 2; ++k) first += r.samples[k].fz_n;
-  for (std::size_t k = n / 2; k < n; ++k) second += r.samples[k].fz_n;
+  for (std::size_t k = 0; k < n / 2; ++k) first += r.samples[k].fz_npm;
+  for (std::size_t k = n / 2; k < n; ++k) second += r.samples[k].fz_npm;
   EXPECT_LT(second, 0.0);          // grains push the plate up (z is down)
   EXPECT_LT(second, 1.5 * first);  // deeper -> larger resisting force
   const ForceSlope f = fit_force_slope(r, p.length_m, 2 * kD, 10 * kD);

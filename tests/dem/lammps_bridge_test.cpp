@@ -155,7 +155,7 @@ TEST_P(TwoGrain, StepByStepAgreement) {
   run_lammps(dir, GetParam() == 0 ? 2 : 1);  // variant 0 on two MPI ranks
   const std::vector<ProjectileState> theirs = read_lammps_projectile_dump((dir / "projectile.dump").string(), m);
   const ImpactResult ours = run_impact(bed, make_contact_law(contact), spec);
-  ASSERT_GE(ours.first_contact_s, 0.0);
+  ASSERT_GE(ours.first_contact_time_s, 0.0);
   const StepDifference d = compare_step_by_step(ours, theirs, spec.projectile.radius_m, 1.0);
   std::printf("two grains, variant %d: %zu steps (%zu in contact): max |dx|/R %.3g, |dv|/v0 %.3g, |dw| R/v0 %.3g\n",
               GetParam(), d.steps, d.contact_steps, d.position_over_radius, d.velocity_over_speed, d.spin_over_speed);
@@ -260,7 +260,7 @@ TEST(LammpsBridge, BedImpactAgreesWithDrft) {
   // delta/2r ~ 1e-3 on grains at the walls) and round-off, both amplified by the many-contact
   // dynamics of the bed: 0.03 R allows for that over the first contact, about 4 times the measured
   // difference; after it the paths drift apart as any two runs of a granular bed do.
-  const double t0 = ours.first_contact_s, t1 = time_of_max_depth(ours);
+  const double t0 = ours.first_contact_time_s, t1 = time_of_max_depth(ours);
   double dx = 0.0, dz = 0.0;
   const std::size_t n = std::min(ours.trajectory.size(), theirs.trajectory.size());
   for (std::size_t k = 0; k < n; ++k) {
@@ -281,7 +281,7 @@ TEST(LammpsBridge, BedImpactAgreesWithDrft) {
               to_string(with_history.outcome).c_str(), with_history.reason.c_str(), with_history.max_depth_m / R,
               with_history.end_time_s);
   EXPECT_EQ(to_string(theirs.outcome), to_string(ours.outcome));
-  EXPECT_NEAR(theirs.first_contact_s, ours.first_contact_s, 2.0 * ours.dt_s * spec.sample_every_steps);
+  EXPECT_NEAR(theirs.first_contact_time_s, ours.first_contact_time_s, 2.0 * ours.dt_s * spec.sample_every_steps);
   EXPECT_LT(dx, 0.03);
   EXPECT_LT(dz, 0.03);
   // Not asserted: the maximum depth. It is reached after the first contact, during the slow

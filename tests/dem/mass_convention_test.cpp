@@ -121,11 +121,11 @@ TEST(MassConvention, SlabForcesAreReportedPerMetreOfThickness) {
   const IntrusionResult a = run_plate_intrusion(slab, law, p), b = run_plate_intrusion(disc, law, p);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   double peak = 0.0;
-  for (const auto& s : b.samples) peak = std::max(peak, std::fabs(s.fz_n));
+  for (const auto& s : b.samples) peak = std::max(peak, std::fabs(s.fz_npm));
   ASSERT_GT(peak, 0.0);
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
-    EXPECT_NEAR(a.samples[k].fz_n, b.samples[k].fz_n / kD, 1e-6 * peak / kD) << k;
-    EXPECT_NEAR(a.samples[k].fx_n, b.samples[k].fx_n / kD, 1e-6 * peak / kD) << k;
+    EXPECT_NEAR(a.samples[k].fz_npm, b.samples[k].fz_npm / kD, 1e-6 * peak / kD) << k;
+    EXPECT_NEAR(a.samples[k].fx_npm, b.samples[k].fx_npm / kD, 1e-6 * peak / kD) << k;
   }
 }
 
@@ -139,8 +139,10 @@ TEST(MassConvention, SlabProjectileMassAndItsPerMetreValue) {
   s.outcome.t_max_scaled = 0.5;
   const ImpactResult r = run_impact(bed, law, s);
   const double R = s.projectile.radius_m;
-  EXPECT_DOUBLE_EQ(r.mass_kg, kRho * kPi * R * R * kD);
-  EXPECT_DOUBLE_EQ(r.mass_per_length_kgpm, r.mass_kg / kD);
+  EXPECT_DOUBLE_EQ(r.simulated_mass_kg, kRho * kPi * R * R * kD);
+  EXPECT_DOUBLE_EQ(r.mass_per_length_kgpm, r.simulated_mass_kg / kD);
+  EXPECT_DOUBLE_EQ(r.mass_thickness_m, kD);
+  EXPECT_EQ(r.mass_convention, "per_metre");
   EXPECT_NEAR(r.mass_per_length_kgpm, kRho * kPi * R * R, 1e-12 * r.mass_per_length_kgpm);  // the DRFT's m
 }
 

@@ -60,7 +60,7 @@ TEST(ImpactFlight, ContactTimeMatchesBallisticClosedForm) {
       ASSERT_GE(r.events.size(), 2u);
       EXPECT_EQ(r.events[1].name, "surface_entry");
       EXPECT_NEAR(r.events[1].t_scaled, t_c, 1e-9) << "h " << h << " angle " << angle;
-      EXPECT_NEAR(r.contact_time_scaled, t_c, 1e-9);
+      EXPECT_NEAR(r.first_contact_time_scaled, t_c, 1e-9);
       const ScaledState& s = r.events[1].state;
       EXPECT_NEAR(s.x, vx * t_c, 1e-9);
       EXPECT_NEAR(s.z, -1.0, 1e-12);
@@ -273,7 +273,7 @@ TEST(ImpactEvents, TinyTimeLimitIsUnresolvedWithReason) {
     const ImpactResult r = solve(spec, launch(3.0, 45, 5.0));  // still flying at t_max
     EXPECT_EQ(r.outcome, Outcome::Unresolved);
     EXPECT_FALSE(r.reason.empty());
-    EXPECT_EQ(r.contact_time_scaled, -1);
+    EXPECT_EQ(r.first_contact_time_scaled, -1);
   }
   {  // a step budget too small is unresolved too, never silently classified
     ImpactSpec s2 = base_spec();

@@ -43,7 +43,7 @@ std::string non_finite(const ImpactResult& r) {
   if (!std::isfinite(r.max_depth_over_radius)) return "max_depth_over_radius";
   if (!std::isfinite(r.t_max_depth_scaled)) return "t_max_depth_scaled";
   if (!std::isfinite(r.x_at_max_depth)) return "x_at_max_depth";
-  if (!std::isfinite(r.contact_time_scaled)) return "contact_time_scaled";
+  if (!std::isfinite(r.first_contact_time_scaled)) return "first_contact_time_scaled";
   if (!std::isfinite(r.end_time_scaled)) return "end_time_scaled";
   if (!finite(r.final_state)) return "final_state";
   if (!std::isfinite(r.stats.wall_seconds)) return "stats.wall_seconds";

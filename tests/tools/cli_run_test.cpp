@@ -68,10 +68,13 @@ TEST(CliRun, PaperExampleAtThreeGravities) {
     const nlohmann::json s = nlohmann::json::parse(read_text(out + "/summary.json"));
     // architecture.md §6: outcome, inputs echoed, max depth [m and /R], contact and end times [s and
     // scaled], event log, final state, solver stats, resolved config, metadata.
-    for (const char* key : {"outcome", "inputs", "max_depth_m", "max_depth_over_radius", "contact_time_s",
-                            "contact_time_scaled", "end_time_s", "end_time_scaled", "events", "final_state",
-                            "solver_stats", "config", "metadata"}) {
+    for (const char* key : {"outcome", "inputs", "max_depth_m", "max_depth_over_radius", "first_contact_time_s",
+                            "first_contact_time_scaled", "end_time_s", "end_time_scaled", "events", "final_state",
+                            "solver_stats", "projectile_mass", "medium_file", "config", "metadata"}) {
       EXPECT_TRUE(s.contains(key)) << g << ": summary.json lacks " << key;
+    }
+    for (const char* old_name : {"contact_time_s", "contact_time_scaled"}) {  // renamed: one name, one meaning
+      EXPECT_FALSE(s.contains(old_name)) << g << ": summary.json still has " << old_name;
     }
     for (const char* key : {"froude", "angle_deg", "gravity_mps2", "speed_mps"}) {
       EXPECT_TRUE(s["inputs"].contains(key)) << g << ": inputs lack " << key;

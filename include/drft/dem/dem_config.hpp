@@ -46,6 +46,7 @@ struct BedJob {
 struct ImpactJob {
   ContactParams contact;
   std::string bed_path;
+  std::string bed_path_given;          // as written in the config (summaries' bed_file.path_given)
   std::optional<double> gravity_mps2;  // re-gravitate the bed first when it differs from the bed's
   SettleSpec relax;
   ImpactSpec impact;
@@ -56,6 +57,7 @@ struct ImpactJob {
 struct IntrudeJob {
   ContactParams contact;
   std::string bed_path;
+  std::string bed_path_given;          // as written in the config (summaries' bed_file.path_given)
   std::optional<double> gravity_mps2;
   SettleSpec relax;
   bool plate = true;

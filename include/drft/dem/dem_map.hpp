@@ -30,6 +30,7 @@ struct DemMapSpec : MapAxes {
   // The Earth bed: a bed file, or a `drft dem bed` config that builds it (then cached).
   std::string bed_path;
   std::string bed_config_path;
+  std::string bed_path_given;           // either of them as written in the config (not in `resolved`)
   ContactParams contact;
   ImpactSpec impact;                    // projectile, launch height / spin / base x, outcome, time step
   SettleSpec relax;                     // relaxation after each change of gravity

@@ -32,7 +32,7 @@ struct ScaledPath {
 };
 ScaledPath read_scaled_path(const std::string& trajectory_csv);
 
-// t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm,fx_per_length_npm,fz_per_length_npm,contacts
+// t_s,x_m,z_m,depth_m,fx_npm,fz_npm,torque_nmpm,fx_per_length_npm2,fz_per_length_npm2,contacts
 void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m);
 
 struct FrameWriter {

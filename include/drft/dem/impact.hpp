@@ -62,12 +62,14 @@ struct ImpactResult {
   std::string reason;                  // ricochet | rest | bed_edge | t_max | clock
   double speed_mps = 0.0, froude = 0.0, angle_rad = 0.0, gravity_mps2 = 0.0;
   double radius_m = 0.0;
-  double mass_kg = 0.0;                // the projectile body (slab, disc or sphere) [kg]
-  double mass_per_length_kgpm = 0.0;   // per metre of thickness (the DRFT's mass_per_length_kgpm)
+  double simulated_mass_kg = 0.0;      // the body the DEM integrates (slab of mass_thickness_m, 1 m disc or sphere) [kg]
+  double mass_thickness_m = 1.0;       // what simulated_mass_kg is divided by: the slab thickness, else 1 m
+  double mass_per_length_kgpm = 0.0;   // simulated_mass_kg / mass_thickness_m (the DRFT's mass_per_length_kgpm)
+  std::string mass_convention;         // of mass_per_length_kgpm: "per_metre" (slab, disc) or "sphere_monolayer"
   double dt_s = 0.0;
   double collision_duration_s = 0.0;   // Hertz duration of a smallest-grain contact at the launch speed
   std::string dt_warning;
-  double first_contact_s = -1.0, end_time_s = 0.0;
+  double first_contact_time_s = -1.0, end_time_s = 0.0;
   double max_depth_m = 0.0;            // lowest point, from the initial surface
   double x_at_max_depth_m = 0.0;
   double final_depth_m = 0.0;          // at the end time (rest: the rest window's start)

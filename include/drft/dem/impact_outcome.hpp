@@ -55,7 +55,7 @@ struct ProjectileState {
 struct OutcomeVerdict {
   Outcome outcome = Outcome::Unresolved;
   std::string reason;                   // ricochet | rest | bed_edge | t_max
-  double first_contact_s = -1.0;        // -1: no contact yet
+  double first_contact_time_s = -1.0;   // -1: no contact yet
   double end_time_s = 0.0;              // rest: the window's start
   double max_depth_m = 0.0;             // lowest point below the initial surface
   double x_at_max_depth_m = 0.0;

@@ -58,14 +58,14 @@ struct IntrusionSample {
   double t_s = 0.0;
   double x_m = 0.0, z_m = 0.0;   // body centre
   double depth_m = 0.0;          // centre depth below the initial surface
-  double fx_n = 0.0, fz_n = 0.0; // grain force on the body (window average) [N per metre of thickness]
-  double torque_nm = 0.0;        // about the body centre [N m per metre of thickness]
+  double fx_npm = 0.0, fz_npm = 0.0;  // grain force on the body (window average) [N per metre of thickness]
+  double torque_nmpm = 0.0;           // about the body centre [N m per metre of thickness]
   double contacts = 0.0;         // mean number of grain contacts
 };
 
 struct IntrusionResult {
   std::vector<IntrusionSample> samples;
-  double dt_s = 0.0, contact_time_s = 0.0;
+  double dt_s = 0.0, collision_duration_s = 0.0;
   std::string dt_warning;
   std::int64_t steps = 0;
   double wall_seconds = 0.0;
@@ -85,7 +85,7 @@ IntrusionResult run_disc_intrusion(const Bed& bed, const ContactLaw& law, const 
 // Least-squares slopes d(F/L)/d(depth) of the force per length over
 // depth_lo <= depth <= depth_hi [N/m per m]; with length_m = 1 the force itself.
 struct ForceSlope {
-  double dfx_per_length_ddepth = 0.0;  // [N/m^2]
+  double dfx_per_length_ddepth = 0.0;  // [N/m^3: (N per metre of thickness) per m of length per m of depth]
   double dfz_per_length_ddepth = 0.0;
   int samples = 0;
 };

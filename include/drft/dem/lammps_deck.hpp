@@ -22,7 +22,7 @@
 
 namespace drft::dem {
 
-inline constexpr const char* kLammpsExportFormat = "drft-lammps-export 1";
+inline constexpr const char* kLammpsExportFormat = "drft-lammps-export 2";
 
 struct LammpsExportOptions {
   LammpsRelease release = LammpsRelease::Stable2021;

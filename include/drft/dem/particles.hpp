@@ -31,6 +31,9 @@ double grain_mass(MassModel model, double density_kgpm3, double radius_m, double
 // The thickness that turns a body's force or mass into a per-metre quantity [m]: t for the
 // slab model, 1 m for disc and sphere.
 double per_metre_thickness(MassModel model, double thickness_m);
+// The DRFT projectile convention of per-metre quantities under this mass model (docs/physics.md §1):
+// "sphere_monolayer" for sphere masses, "per_metre" for slab and disc masses.
+const char* mass_convention(MassModel model);
 
 struct Particles {
   std::vector<double> x_m, z_m;          // centre [m]

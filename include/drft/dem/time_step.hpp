@@ -23,7 +23,7 @@ double shortest_contact_time_s(const ContactLaw& law, const Particles& grains, d
 
 struct TimeStepChoice {
   double dt_s = 0.0;
-  double contact_time_s = 0.0;
+  double collision_duration_s = 0.0;
   double steps_per_contact = 0.0;  // t_c / dt
   std::string warning;             // non-empty when dt > t_c / 20
 };

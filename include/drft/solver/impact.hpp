@@ -99,7 +99,7 @@ struct ImpactResult {
   double max_depth_over_radius = 0;    // largest lowest-point depth / R
   double t_max_depth_scaled = 0;
   double x_at_max_depth = 0;           // centre x / R at the largest depth
-  double contact_time_scaled = -1;     // first surface entry (-1: never)
+  double first_contact_time_scaled = -1;  // first surface entry (-1: never)
   double end_time_scaled = 0;
   ScaledState final_state;
   std::vector<EventRecord> events;
