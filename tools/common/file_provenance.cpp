@@ -11,7 +11,7 @@
 namespace drft {
 
 std::string fnv1a64_hex(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 14695981039346656037ULL;  // the standard FNV-1a 64 offset basis (0xcbf29ce484222325)
   for (unsigned char ch : bytes) {
     h ^= ch;
     h *= 1099511628211ULL;

@@ -9,7 +9,8 @@
 
 namespace drft {
 
-// 16 lower-case hex digits: FNV-1a 64 of the bytes (the hash of the map fingerprints).
+// 16 lower-case hex digits: standard FNV-1a 64 of the bytes (offset basis 0xcbf29ce484222325, prime
+// 0x100000001b3), as any FNV implementation computes it. (map_fingerprint is a variant of its own.)
 std::string fnv1a64_hex(const std::string& bytes);
 
 // The file's whole content; throws Error when it cannot be read.
