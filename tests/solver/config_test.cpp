@@ -164,7 +164,8 @@ TEST(ImpactConfigRules, BothFroudeAndSpeed) {
   std::string path;
   const std::string msg = config_error([&] { read_impact_config(j, config_dir()); }, &path);
   EXPECT_EQ(path, "launch.speed_mps");
-  EXPECT_EQ(msg, "launch.speed_mps = 3.0: give either froude or speed_mps, not both");
+  EXPECT_EQ(msg, "launch.speed_mps = 3.0: give either froude or speed_mps, not both (on the command line: --unset "
+                 "launch.froude --set launch.speed_mps=...)");
 }
 
 TEST(ImpactConfigRules, NeitherFroudeNorSpeed) {
@@ -181,7 +182,8 @@ TEST(ImpactConfigRules, DensityAndMassBothGiven) {
   std::string path;
   const std::string msg = config_error([&] { read_impact_config(j, config_dir()); }, &path);
   EXPECT_EQ(path, "projectile.mass_per_length_kgpm");
-  EXPECT_EQ(msg, "projectile.mass_per_length_kgpm = 0.5: give either density_kgpm3 or mass_per_length_kgpm, not both");
+  EXPECT_EQ(msg, "projectile.mass_per_length_kgpm = 0.5: give either density_kgpm3 or mass_per_length_kgpm, not both "
+                 "(on the command line: --unset projectile.density_kgpm3 --set projectile.mass_per_length_kgpm=...)");
 }
 
 TEST(ImpactConfigRules, UnknownGravityPreset) {
