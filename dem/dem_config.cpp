@@ -2,6 +2,7 @@
 
 #include "drft/dem/dem_map.hpp"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "drft/common/config_reader.hpp"
@@ -135,7 +136,9 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
   res["seed"] = d.seed;
   if (auto g = root.optional_object("grains")) {
     d.grain_count = static_cast<int>(g->integer("count", d.grain_count, 1, 10000000));
-    d.mean_diameter_m = g->number("mean_diameter_m", d.mean_diameter_m, Range::open(0.0, 10.0, "m"));
+    // Checked before the box that depends on it: a diameter in millimetres typed as metres (2.4 for
+    // 2.4 mm) must be named as the diameter's error, not as a box too narrow for it.
+    d.mean_diameter_m = g->number("mean_diameter_m", d.mean_diameter_m, Range::open_closed(0.0, 1.0, "m"));
     d.polydispersity = g->number("polydispersity", d.polydispersity, {0.0, 0.9, false, false, ""});
     d.density_kgpm3 = g->number("density_kgpm3", d.density_kgpm3, Range::open(0.0, 1e6, "kg/m^3"));
     d.mass_model = parse_mass_model(g->choice("mass_model", "slab", {"slab", "disc", "sphere"}));
@@ -157,8 +160,10 @@ BedJob read_bed_job(const nlohmann::json& root_json, const std::string& dir) {
     b->finish();
   }
   if (d.width_m < 4.0 * d.mean_diameter_m * (1.0 + d.polydispersity)) {
-    throw ConfigError("box.width_m", "box.width_m = " + std::to_string(d.width_m) +
-                                         ": must be at least 4 grain diameters");
+    char rule[160];
+    std::snprintf(rule, sizeof rule, ": must be at least 4 largest grain diameters, 4 x %.4g m x (1 + %.3g) = %.4g m",
+                  d.mean_diameter_m, d.polydispersity, 4.0 * d.mean_diameter_m * (1.0 + d.polydispersity));
+    throw ConfigError("box.width_m", "box.width_m = " + json_brief(Json(d.width_m)) + rule);
   }
   res["box"] = {{"width_m", d.width_m}};
   if (auto s = root.optional_object("settle")) d.settle = read_settle(*s, d.settle);
@@ -233,9 +238,10 @@ void read_projectile(ConfigReader& root, ProjectileSpec& p, nlohmann::json& res)
   res["projectile"] = {{"radius_m", p.radius_m}, {"density_kgpm3", p.density_kgpm3}, {"inertia_factor", p.inertia_factor}};
 }
 
-void read_bed_ref(ConfigReader& root, const std::string& dir, std::string& bed_path,
+void read_bed_ref(ConfigReader& root, const std::string& dir, std::string& bed_path, std::string& bed_path_given,
                   std::optional<double>& gravity, SettleSpec& relax, nlohmann::json& res) {
-  bed_path = resolve_path(root.require_string("bed"), dir);
+  bed_path_given = root.require_string("bed");
+  bed_path = resolve_path(bed_path_given, dir);
   res["bed"] = bed_path;
   gravity = read_optional_gravity(root, res);
   relax = relax_defaults();
@@ -251,7 +257,7 @@ ImpactJob read_impact_job(const nlohmann::json& root_json, const std::string& di
   ImpactJob job;
   nlohmann::json& res = job.resolved;
   job.contact = read_contact(root, res);
-  read_bed_ref(root, dir, job.bed_path, job.gravity_mps2, job.relax, res);
+  read_bed_ref(root, dir, job.bed_path, job.bed_path_given, job.gravity_mps2, job.relax, res);
   ImpactSpec& s = job.impact;
   read_projectile(root, s.projectile, res);
   ConfigReader l = root.object("launch");
@@ -292,7 +298,7 @@ IntrudeJob read_intrude_job(const nlohmann::json& root_json, const std::string& 
   IntrudeJob job;
   nlohmann::json& res = job.resolved;
   job.contact = read_contact(root, res);
-  read_bed_ref(root, dir, job.bed_path, job.gravity_mps2, job.relax, res);
+  read_bed_ref(root, dir, job.bed_path, job.bed_path_given, job.gravity_mps2, job.relax, res);
   job.plate = root.choice("body", "plate", {"plate", "disc"}) == "plate";
   res["body"] = job.plate ? "plate" : "disc";
   double dt = 0.0, spc = 30.0;
@@ -362,13 +368,15 @@ void read_map_bed(ConfigReader& root, const std::string& dir, DemMapSpec& spec) 
   const Json* bed = root.raw("bed");
   if (bed == nullptr) root.fail("bed", "required: a bed file, or {\"config\": a drft dem bed config}");
   if (bed->is_string()) {
-    spec.bed_path = map_bed_path(bed->get<std::string>(), dir);
+    spec.bed_path_given = bed->get<std::string>();
+    spec.bed_path = map_bed_path(spec.bed_path_given, dir);
     spec.resolved["bed"] = spec.bed_path;
     return;
   }
   if (!bed->is_object()) root.fail("bed", "must be a bed file name or {\"config\": a drft dem bed config}");
   ConfigReader b = root.object("bed");
-  spec.bed_config_path = map_bed_path(b.require_string("config"), dir);
+  spec.bed_path_given = b.require_string("config");
+  spec.bed_config_path = map_bed_path(spec.bed_path_given, dir);
   b.finish();
   spec.resolved["bed"] = {{"config", spec.bed_config_path}};
 }

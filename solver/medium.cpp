@@ -1,7 +1,12 @@
 #include "drft/solver/medium.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "drft/common/config_reader.hpp"
 #include "drft/common/units.hpp"
@@ -97,10 +102,34 @@ AlphaModel read_alpha(ConfigReader& alpha) {
 
 }  // namespace
 
+const char* to_string(ProjectileConvention c) {
+  return c == ProjectileConvention::SphereMonolayer ? "sphere_monolayer" : "per_metre";
+}
+
+std::optional<ProjectileConvention> projectile_convention_from_string(const std::string& s) {
+  if (s == "per_metre") return ProjectileConvention::PerMetre;
+  if (s == "sphere_monolayer") return ProjectileConvention::SphereMonolayer;
+  return std::nullopt;
+}
+
+double projectile_mass(ProjectileConvention c, double radius_m, double density_kgpm3) {
+  const double disc = kPi * radius_m * radius_m * density_kgpm3;
+  return c == ProjectileConvention::SphereMonolayer ? 4.0 / 3.0 * radius_m * disc : disc;
+}
+
+double convert_projectile_mass(double mass, ProjectileConvention from, ProjectileConvention to, double radius_m) {
+  if (from == to) return mass;
+  return to == ProjectileConvention::SphereMonolayer ? 4.0 / 3.0 * radius_m * mass : 0.75 * mass / radius_m;
+}
+
 Medium read_medium(ConfigReader& r) {
   Medium m;
   m.name = r.string("name", "unnamed");
   r.string("description", "");
+  m.projectile_convention =
+      r.choice("projectile_convention", "per_metre", {"per_metre", "sphere_monolayer"}) == "sphere_monolayer"
+          ? ProjectileConvention::SphereMonolayer
+          : ProjectileConvention::PerMetre;
   ConfigReader alpha = r.object("alpha");
   m.alpha = read_alpha(alpha);
   m.lambda = r.number("lambda", 1.0, Range::non_negative());
@@ -111,16 +140,51 @@ Medium read_medium(ConfigReader& r) {
 }
 
 Medium load_medium_file(const std::string& file) {
-  const Json j = load_json_file(file);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(file, file + ": cannot open file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(file, file + ": read error");
+  const std::string bytes = ss.str();
+  const Json j = parse_json_text(bytes, file);  // the hash below is of exactly the bytes parsed
   ConfigReader r(j, "");
   try {
     Medium m = read_medium(r);
     m.source = file;
+    std::error_code ec;
+    const std::filesystem::path abs = std::filesystem::absolute(file, ec);
+    m.file = FileProvenance{file, (ec ? std::filesystem::path(file) : abs).lexically_normal().string(),
+                            fnv1a64_hex(bytes)};
     return m;
   } catch (const ConfigError& e) {
     throw ConfigError(file, file + ": " + e.what());
   }
 }
+
+namespace {
+
+// The project's data folder (DRFT_DATA_DIR in the environment, else the build's source tree).
+std::filesystem::path data_dir() {
+  const char* env = std::getenv("DRFT_DATA_DIR");
+  return env ? std::filesystem::path(env) : std::filesystem::path(DRFT_DEFAULT_DATA_DIR);
+}
+
+// "; media in DIR: a, b, c" (the names a config may give), or "" when the folder cannot be listed.
+std::string shipped_media_list() {
+  std::error_code ec;
+  const std::filesystem::path dir = data_dir() / "media";
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  }
+  if (ec || names.empty()) return "";
+  std::sort(names.begin(), names.end());
+  std::string out = "; media in " + dir.lexically_normal().string() + ":";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : " ") + names[i];
+  return out;
+}
+
+}  // namespace
 
 Medium resolve_medium(const Json& value, const std::string& json_path, const std::string& config_dir) {
   namespace fs = std::filesystem;
@@ -142,19 +206,21 @@ Medium resolve_medium(const Json& value, const std::string& json_path, const std
     candidates.push_back(p);
     candidates.push_back(fs::path(config_dir) / ".." / "media" / p);
     candidates.push_back(fs::path(config_dir) / ".." / "media" / (name + ".json"));
-    // The project's data folder (DRFT_DATA_DIR in the environment, else the build's source tree).
-    const char* env = std::getenv("DRFT_DATA_DIR");
-    const fs::path data = env ? fs::path(env) : fs::path(DRFT_DEFAULT_DATA_DIR);
+    const fs::path data = data_dir();
     candidates.push_back(data / "media" / p);
     candidates.push_back(data / "media" / (name + ".json"));
   }
   for (const auto& c : candidates) {
     std::error_code ec;
-    if (fs::is_regular_file(c, ec)) return load_medium_file(c.lexically_normal().string());
+    if (fs::is_regular_file(c, ec)) {
+      Medium m = load_medium_file(c.lexically_normal().string());
+      m.file->path_given = name;
+      return m;
+    }
   }
   throw ConfigError(json_path, json_path + " = \"" + name + "\": medium file not found (looked relative to " +
                                    (config_dir.empty() ? std::string(".") : config_dir) +
-                                   ", the working directory and data/media)");
+                                   ", the working directory and data/media)" + shipped_media_list());
 }
 
 Json medium_to_json(const Medium& m) {
@@ -196,10 +262,13 @@ Json medium_to_json(const Medium& m) {
     alpha["interpolation"] = t.bicubic() ? "bicubic" : "bilinear";
   }
   return {{"name", m.name},
+          {"projectile_convention", to_string(m.projectile_convention)},
           {"alpha", alpha},
           {"lambda", m.lambda},
           {"bulk_density_kgpm3", m.bulk_density_kgpm3},
           {"provenance", m.provenance}};
 }
+
+Json medium_file_json(const Medium& m) { return m.file ? to_json(*m.file) : Json(nullptr); }
 
 }  // namespace drft

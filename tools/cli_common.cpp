@@ -4,6 +4,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "config_kind.hpp"
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
 #include "drft/common/interrupt.hpp"
@@ -32,6 +33,8 @@ void add_job_options(CLI::App& cmd, JobOptions& opts, const std::string& default
   add_override_options(cmd, opts.sets, opts.unsets, set_example);
   cmd.add_flag("-q,--quiet", opts.quiet, "No progress or summary lines on stderr/stdout");
   cmd.add_flag("--progress", opts.progress, "Show progress even when stderr is not a terminal");
+  cmd.add_flag("--dry-run", opts.dry_run,
+               "Read and check the config and the files it names, say what would run, run and write nothing");
 }
 
 namespace {
@@ -88,6 +91,9 @@ void install_failure_message(CLI::App& app, const std::vector<std::string>& args
 int guarded(const std::function<int()>& body) {
   try {
     return body();
+  } catch (const DryRunComplete& d) {
+    std::printf("config OK: %s (--dry-run: nothing run, nothing written)\n", d.what.c_str());
+    return kExitOk;
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitUsage;
@@ -104,6 +110,16 @@ int guarded(const std::function<int()>& body) {
     std::fprintf(stderr, "error: internal: %s\n", e.what());
     return kExitRuntime;
   }
+}
+
+int guarded_job(const std::string& config_file, const std::string& command, const std::function<int()>& body) {
+  return guarded([&] {
+    try {
+      return body();
+    } catch (const ConfigError& e) {
+      throw ConfigError(e.path(), e.what() + wrong_command_hint(config_file, command));
+    }
+  });
 }
 
 bool progress_enabled(const JobOptions& opts) {

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
+#include "drft/common/file_provenance.hpp"
 #include "drft/common/interrupt.hpp"
 #include "drft/common/metadata.hpp"
 #include "drft/common/progress.hpp"
@@ -26,19 +27,20 @@ namespace {
 
 using namespace drft::dem;
 
-constexpr std::size_t kProgressTicks = 1000;
-
 std::string config_dir(const JobOptions& o) { return std::filesystem::path(o.config).parent_path().string(); }
 
-// A ProgressFn drawing a Progress bar over a known bound. The DEM loops call it every
-// 1000 steps (or settle check), so it is also where SIGINT/SIGTERM stops them (interrupt.hpp).
-void progress_tick(Progress& bar, double done, double total) {
-  throw_if_interrupted("DEM run stopped; no summary written");
-  if (total > 0.0) bar.update(static_cast<std::size_t>(std::min(1.0, done / total) * kProgressTicks));
-}
+// DEM runs report simulated time against a limit they usually stop well before (settle, relax, impact),
+// or an intruder's travel against its total.
+ProgressQuantity sim_time() { return {"sim time", "s", true}; }
+ProgressQuantity travel() { return {"travel", "m", false}; }
 
+// A ProgressFn drawing a Progress line. The DEM loops call it every 1000 steps (or settle check), so it
+// is also where SIGINT/SIGTERM stops them (interrupt.hpp).
 ProgressFn progress_fn(Progress& bar) {
-  return [&bar](double done, double total) { progress_tick(bar, done, total); };
+  return [&bar](double done, double total) {
+    throw_if_interrupted("DEM run stopped; no summary written");
+    bar.update_quantity(done, total);
+  };
 }
 
 FrameWriter frame_writer(const std::string& out, const OutputSpec& o) {
@@ -58,7 +60,7 @@ void maybe_regravitate(Bed& bed, const ContactLaw& law, const std::optional<doub
                        const JobOptions& opts, nlohmann::json& summary) {
   if (!g || *g == bed.gravity_mps2) return;
   const TimeStepChoice ts = choose_time_step(law, bed.grains, 0.1, 0.0);
-  Progress bar("relax", kProgressTicks, progress_enabled(opts));
+  Progress bar("relax", sim_time(), progress_enabled(opts));
   const SettleReport rep = regravitate_bed(bed, law, *g, relax, ts.dt_s, progress_fn(bar));
   bar.finish();
   summary["regravitate"] = settle_json(rep);
@@ -123,7 +125,9 @@ template <class Job, class Callbacks, class Check>
 Bed prepare_run(const Job& job, const ContactLaw& law, const JobOptions& opts, nlohmann::json& summary,
                 FrameWriter& fw, Callbacks& cb, const Check& check) {
   Bed bed = load_bed(job.bed_path);
+  summary["bed_file"] = to_json(file_provenance(job.bed_path_given, job.bed_path));
   check(bed);
+  dry_run_point(opts.dry_run, [&] { return "a DEM run on " + std::to_string(bed.grains.size()) + " grains"; });
   ensure_directory(opts.out_dir);
   maybe_regravitate(bed, law, job.gravity_mps2, job.relax, opts, summary);
   fw = frame_writer(opts.out_dir, job.output);
@@ -138,12 +142,16 @@ int run_bed(const JobOptions& opts) {
   const BedJob job = read_bed_job(load_config(opts), config_dir(opts));
   const ContactLaw law = make_contact_law(job.contact);
   if (job.import_path.empty() || job.deposit.dt_s > 0.0) check_dem_work(bed_work(job, law), job.output.limits);
+  dry_run_point(opts.dry_run, [&] {
+    return job.import_path.empty() ? "a bed of " + std::to_string(job.deposit.grain_count) + " grains"
+                                   : "a bed imported from " + job.import_path;
+  });
   ensure_directory(opts.out_dir);
   nlohmann::json summary = {{"command", "dem bed"}};
   std::unique_ptr<Progress> bar;
   const BedJobResult made = run_bed_job(job, law, [&](const char* phase, double done, double total) {
-    if (!bar || bar->label() != phase) bar = std::make_unique<Progress>(phase, kProgressTicks, progress_enabled(opts));
-    progress_tick(*bar, done, total);
+    if (!bar || bar->label() != phase) bar = std::make_unique<Progress>(phase, sim_time(), progress_enabled(opts));
+    progress_fn(*bar)(done, total);
   });
   if (bar) bar->finish();
   const Bed& bed = made.bed;
@@ -177,7 +185,9 @@ int run_bed(const JobOptions& opts) {
                     {"wall_contacts", bed.contacts.walls.size()}};
   summary["config"] = job.resolved;
   summary["metadata"] = run_metadata();
-  if (job.output.frames != FrameFormat::None) {
+  // dem bed writes no frames while settling; a positive output.frame_every_s asks for the settled bed's
+  // frame, and 0 (the default) writes none, as in dem impact and dem intrude.
+  if (frame_every(job.output) > 0.0) {
     FrameWriter fw = frame_writer(opts.out_dir, job.output);
     fw.write(make_simulation(bed, law, rep.dt_s));
   }
@@ -201,7 +211,7 @@ int run_impact_cmd(const JobOptions& opts) {
     check_impact_preconditions(b, law, job.impact);
     check_dem_work(impact_work(b, law, job, job.gravity_mps2.value_or(b.gravity_mps2)), job.output.limits);
   });
-  Progress bar("impact", kProgressTicks, progress_enabled(opts));
+  Progress bar("impact", sim_time(), progress_enabled(opts));
   cb.progress = progress_fn(bar);
   const ImpactResult r = run_impact(bed, law, job.impact, cb);
   bar.finish();
@@ -236,7 +246,7 @@ int run_intrude(const JobOptions& opts) {
   IntrusionCallbacks cb;
   const Bed bed = prepare_run(job, law, opts, summary, fw, cb,
                               [&](const Bed& b) { check_dem_work(intrude_work(b, law, job), job.output.limits); });
-  Progress bar("intrude", kProgressTicks, progress_enabled(opts));
+  Progress bar("intrude", travel(), progress_enabled(opts));
   cb.progress = progress_fn(bar);
   const IntrusionResult r = job.plate ? run_plate_intrusion(bed, law, job.plate_spec, cb)
                                       : run_disc_intrusion(bed, law, job.disc_spec, cb);
@@ -246,12 +256,12 @@ int run_intrude(const JobOptions& opts) {
   write_force_log_csv(opts.out_dir + "/force_log.csv", r, length);
   summary["body"] = job.plate ? "plate" : "disc";
   summary["samples"] = r.samples.size();
-  summary["time_step"] = {{"dt_s", r.dt_s}, {"collision_duration_s", r.contact_time_s}};
+  summary["time_step"] = {{"dt_s", r.dt_s}, {"collision_duration_s", r.collision_duration_s}};
   summary["stats"] = {{"steps", r.steps}, {"grains", bed.grains.size()}, {"wall_seconds", r.wall_seconds}};
   if (job.fit_depth_m) {
     const ForceSlope f = fit_force_slope(r, length, job.fit_depth_m->first, job.fit_depth_m->second);
-    summary["fit"] = {{"dfx_per_length_ddepth_npm2", f.dfx_per_length_ddepth},
-                      {"dfz_per_length_ddepth_npm2", f.dfz_per_length_ddepth},
+    summary["fit"] = {{"dfx_per_length_ddepth_npm3", f.dfx_per_length_ddepth},
+                      {"dfz_per_length_ddepth_npm3", f.dfz_per_length_ddepth},
                       {"samples", f.samples}};
   }
   summary["config"] = job.resolved;
@@ -259,8 +269,8 @@ int run_intrude(const JobOptions& opts) {
   write_file_atomic(opts.out_dir + "/summary.json", summary.dump(2) + "\n");
   if (!opts.quiet) {
     const auto& last = r.samples.back();
-    std::printf("intrude (%s): %zu samples, final depth %.4g m, force (%.4g, %.4g) N, %lld steps, %.3g s wall\n",
-                job.plate ? "plate" : "disc", r.samples.size(), last.depth_m, last.fx_n, last.fz_n,
+    std::printf("intrude (%s): %zu samples, final depth %.4g m, force (%.4g, %.4g) N per metre of thickness, %lld steps, %.3g s wall\n",
+                job.plate ? "plate" : "disc", r.samples.size(), last.depth_m, last.fx_npm, last.fz_npm,
                 static_cast<long long>(r.steps), r.wall_seconds);
     std::printf("  wrote %s/summary.json and %s/force_log.csv\n", opts.out_dir.c_str(), opts.out_dir.c_str());
   }
@@ -273,9 +283,9 @@ void add_job(CLI::App& parent, const char* name, const char* help, const char* f
   CLI::App* cmd = parent.add_subcommand(name, help);
   cmd->footer(footer);
   add_job_options(*cmd, *opts, std::string("out/dem_") + name, set_example);
-  cmd->callback([opts, body, &exit_code]() {
+  cmd->callback([opts, body, name, &exit_code]() {
     const InterruptScope on_sigint;  // SIGINT/SIGTERM stop the run cleanly (interrupt.hpp)
-    exit_code = guarded([&] { return body(*opts); });
+    exit_code = guarded_job(opts->config, std::string("dem ") + name, [&] { return body(*opts); });
   });
 }
 

@@ -39,6 +39,7 @@ int run_export(const ExportOptions& o) {
   opts.release = parse_lammps_release(o.release);
   opts.duration_s = o.duration_s;
   const Bed bed = load_bed(job.bed_path);
+  dry_run_point(o.job.dry_run, [&] { return "a LAMMPS deck of " + std::to_string(bed.grains.size()) + " grains"; });
   const nlohmann::json m = export_impact_deck(job, bed, opts, o.job.out_dir);
   if (!o.job.quiet) {
     std::printf("export-lammps: %zu grains + projectile, dt %.4g s, %lld steps (%.4g s), LAMMPS %s conventions\n",
@@ -113,7 +114,7 @@ void add_dem_lammps_commands(CLI::App& dem, int& exit_code) {
   ex->footer("Example:\n  drft dem export-lammps data/configs/dem_impact.json -o out/lammps\n"
              "  NP=2 out/lammps/run_all.sh && drft dem classify-lammps out/lammps\n"
              "Exit status: 0 success, 2 bad usage, bad config or an option with no LAMMPS equivalent.");
-  ex->callback([eo, &exit_code]() { exit_code = guarded([&] { return run_export(*eo); }); });
+  ex->callback([eo, &exit_code]() { exit_code = guarded_job(eo->job.config, "dem export-lammps", [&] { return run_export(*eo); }); });
 
   auto co = std::make_shared<ClassifyOptions>();
   CLI::App* cl = dem.add_subcommand("classify-lammps", "Judge a LAMMPS run of an exported deck by drft's outcome "

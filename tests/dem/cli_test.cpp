@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -33,9 +35,10 @@ TEST(DemCli, BedImpactIntrudeEndToEnd) {
   const fs::path out = fs::temp_directory_path() / ("drft_dem_cli_" + std::to_string(::getpid()));
   fs::remove_all(out);
   CliRun r = drft("dem bed " + cfg("dem_bed.json") + " -o " + (out / "bed").string() +
-               " --set grains.count=300 --set box.width_m=0.06 -q");
+               " --set grains.count=300 --set box.width_m=0.06 --set output.frame_every_s=0 -q");
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "bed" / "bed.bed"));
+  EXPECT_FALSE(fs::exists(out / "bed" / "frames")) << "frame_every_s 0 means no frames";
   const auto summary = nlohmann::json::parse(std::ifstream(out / "bed" / "summary.json"));
   EXPECT_EQ(summary["bed"]["grains"], 300);
   EXPECT_TRUE(summary.contains("metadata"));
@@ -51,13 +54,59 @@ TEST(DemCli, BedImpactIntrudeEndToEnd) {
   EXPECT_TRUE(imp["outcome"] == "ricochet" || imp["outcome"] == "roll_out" || imp["outcome"] == "full_stop" ||
               imp["outcome"] == "unresolved");
   EXPECT_NEAR(imp["inputs"]["froude"].get<double>(), 10.0, 1e-9);
+  // One name, one meaning, unit in the name (docs/architecture.md "Output names and provenance").
+  for (const char* key : {"simulated_mass_kg", "mass_thickness_m", "mass_per_length_kgpm", "mass_convention"}) {
+    EXPECT_TRUE(imp["inputs"].contains(key)) << key;
+  }
+  EXPECT_FALSE(imp["inputs"].contains("mass_kg"));
+  EXPECT_TRUE(imp.contains("first_contact_time_s"));
+  EXPECT_FALSE(imp.contains("first_contact_s"));
+  EXPECT_DOUBLE_EQ(imp["inputs"]["mass_per_length_kgpm"].get<double>(),
+                   imp["inputs"]["simulated_mass_kg"].get<double>() / imp["inputs"]["mass_thickness_m"].get<double>());
+  EXPECT_EQ(imp["inputs"]["mass_convention"], summary["bed"]["mass_model"] == "sphere" ? "sphere_monolayer" : "per_metre");
+  // Provenance of the bed: the path as given, absolute, and FNV-1a 64 of its bytes (computed here).
+  {
+    std::ifstream in(bed, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char ch : bytes.str()) {
+      h ^= ch;
+      h *= 0x100000001b3ULL;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    EXPECT_EQ(imp["bed_file"]["path_given"], bed);
+    EXPECT_EQ(imp["bed_file"]["path_absolute"], fs::absolute(bed).lexically_normal().string());
+    EXPECT_EQ(imp["bed_file"]["content_fnv1a64"], hex);
+  }
   EXPECT_TRUE(fs::exists(out / "impact" / "frames" / "frame_000000.dump"));
   EXPECT_TRUE(fs::exists(out / "impact" / "frames" / "frame_000000.vtk"));
 
   r = drft("dem intrude " + cfg("dem_intrude.json") + " -o " + (out / "intrude").string() + " --set bed=" + bed +
            " --set plate.travel_m=0.004 --set plate.speed_mps=0.1 -q");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(first_line(out / "intrude" / "force_log.csv").rfind("t_s,x_m,z_m,depth_m,fx_n,fz_n,torque_nm", 0), 0u);
+  EXPECT_EQ(first_line(out / "intrude" / "force_log.csv"),
+            "t_s,x_m,z_m,depth_m,fx_npm,fz_npm,torque_nmpm,fx_per_length_npm2,fz_per_length_npm2,contacts");
+  const auto intr = nlohmann::json::parse(std::ifstream(out / "intrude" / "summary.json"));
+  EXPECT_TRUE(intr["time_step"].contains("collision_duration_s"));
+  EXPECT_TRUE(intr["fit"].contains("dfz_per_length_ddepth_npm3"));
+  EXPECT_FALSE(intr["fit"].contains("dfz_per_length_ddepth_npm2"));
+  EXPECT_EQ(intr["bed_file"]["path_given"], bed);
+  fs::remove_all(out);
+}
+
+// dem bed writes no frames while settling; a positive frame_every_s (dem_bed.json has 1 s) asks for the
+// settled bed's frame, in both formats.
+TEST(DemCli, BedFrameOnlyWhenAsked) {
+  const fs::path out = fs::temp_directory_path() / ("drft_dem_cli_frame_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const CliRun r = drft("dem bed " + cfg("dem_bed.json") + " -o " + out.string() +
+                        " --set grains.count=40 --set box.width_m=0.03 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_000000.dump"));
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_000000.vtk"));
+  EXPECT_FALSE(fs::exists(out / "frames" / "frame_000001.dump"));
   fs::remove_all(out);
 }
 

@@ -22,6 +22,9 @@ std::string json_safe(const std::string& s) {
 }
 }  // namespace
 
+// FNV-1a with an offset basis one digit short of the standard 14695981039346656037: kept as it is,
+// since every existing checkpoint is keyed by it (content hashes in summaries use the standard
+// FNV-1a 64, drft/common/file_provenance.hpp).
 std::string map_fingerprint(const std::string& text) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char ch : text) {

@@ -1,4 +1,4 @@
-// Time step from the binary contact time (physics.md 7.1).
+// Time step from the binary contact time (design §7.1).
 //
 // Hertz: t_c = 2.868 (m_eff^2 / (R_eff E_eff^2 v))^(1/5), v the largest expected
 // normal approach speed (the prefactor is 3.2145 (15/16)^(2/5), checked by the
@@ -23,7 +23,7 @@ double shortest_contact_time_s(const ContactLaw& law, const Particles& grains, d
 
 struct TimeStepChoice {
   double dt_s = 0.0;
-  double contact_time_s = 0.0;
+  double collision_duration_s = 0.0;
   double steps_per_contact = 0.0;  // t_c / dt
   std::string warning;             // non-empty when dt > t_c / 20
 };
