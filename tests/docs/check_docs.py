@@ -123,6 +123,9 @@ class Checker:
         positional = [a for a in args[len(sub.split()):] if not a.startswith("-")]
         if not concrete or not positional or sub not in DRY_RUN or "--help" in args:
             return  # a synopsis, or the command named in prose
+        produced = [a.split("=", 1)[1] for a in args if "=" in a and a.split("=", 1)[1].startswith("out/")]
+        if any(not os.path.exists(os.path.join(self.root, f)) for f in produced):
+            return  # reads the output of an earlier command (a calibrated medium in out/): options checked only
         files = positional[:1]  # the config; other file names may be outputs (-o MEDIUM.json)
         if not all(os.path.exists(os.path.join(self.root, f)) for f in files):
             self.fail(where, f"names a file that does not exist ({text})")
