@@ -192,7 +192,7 @@ def check_help_examples(c):
     """The Example lines of every subcommand's --help are examples too."""
     for sub in subcommands(c):
         for line in (c.help_text(sub) or "").splitlines():
-            text = line.strip()
+            text = re.split(r"\s#|\s{3,}", line.strip())[0].strip()  # drop a trailing note
             if COMMAND.match(text):
                 c.check_command(f"drft {sub} --help", text, line)
 
