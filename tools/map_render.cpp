@@ -34,15 +34,6 @@ AxisMap axis_map(const std::vector<double>& v) {
   return {v.front() - 0.5 * step, step, v.size()};
 }
 
-double nice_step(double span) {
-  const double raw = span / 5.0;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    if (m * p >= raw) return m * p;
-  }
-  return 10 * p;
-}
-
 void text(cairo_t* cr, const std::string& s, double x, double y, double size, double align_x, double align_y,
           bool vertical = false) {
   cairo_set_font_size(cr, size);
@@ -237,6 +228,15 @@ void cell_centre(const PictureLayout& layout, const MapGrid& grid, std::size_t g
   const PlotRect& p = layout.panels[g];
   x = p.x + (static_cast<double>(froude) + 0.5) * p.w / static_cast<double>(grid.n_froude());
   y = p.y + p.h - (static_cast<double>(angle) + 0.5) * p.h / static_cast<double>(grid.n_angle());
+}
+
+double nice_step(double span) {
+  const double raw = span / 5.0;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10 * p;
 }
 
 void outcome_colour(CellCode c, double& r, double& g, double& b) {

@@ -45,6 +45,9 @@ void cell_centre(const PictureLayout& layout, const MapGrid& grid, std::size_t g
 // Colour of an outcome, 0..1 RGB.
 void outcome_colour(CellCode c, double& r, double& g, double& b);
 
+// A round tick spacing (1, 2, 2.5 or 5 x 10^k) giving about five ticks over `span`.
+double nice_step(double span);
+
 // Both written atomically (temporary name, then rename). Throw Error on failure.
 void write_map_png(const std::string& path, const MapPicture& picture);
 void write_map_svg(const std::string& path, const MapPicture& picture);

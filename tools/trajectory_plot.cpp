@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "cairo_handles.hpp"
+#include "map_render.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
 
@@ -75,15 +76,6 @@ Frame frame(const TrajectoryPanel& p, double x0, double y0) {
     return {x0, y0, s, s, b};
   }
   return {x0, y0, su, sz, b};
-}
-
-double nice_step(double span) {
-  const double raw = span / 5.0;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    if (m * p >= raw) return m * p;
-  }
-  return 10 * p;
 }
 
 std::string tick_label(double v) {

@@ -9,6 +9,7 @@
 
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
+#include "drft/common/file_provenance.hpp"
 
 namespace drft {
 namespace {
@@ -25,16 +26,7 @@ std::string json_safe(const std::string& s) {
 // FNV-1a with an offset basis one digit short of the standard 14695981039346656037: kept as it is,
 // since every existing checkpoint is keyed by it (content hashes in summaries use the standard
 // FNV-1a 64, drft/common/file_provenance.hpp).
-std::string map_fingerprint(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ULL;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+std::string map_fingerprint(const std::string& text) { return fnv1a64_hex(text, 1469598103934665603ULL); }
 
 RowStore parse_checkpoint(const std::string& content, const std::string& origin, const std::string& fingerprint,
                           CellIndex grid_size) {

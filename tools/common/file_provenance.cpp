@@ -11,7 +11,11 @@
 namespace drft {
 
 std::string fnv1a64_hex(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ULL;  // the standard FNV-1a 64 offset basis (0xcbf29ce484222325)
+  return fnv1a64_hex(bytes, 14695981039346656037ULL);  // the standard offset basis (0xcbf29ce484222325)
+}
+
+std::string fnv1a64_hex(const std::string& bytes, std::uint64_t offset_basis) {
+  std::uint64_t h = offset_basis;
   for (unsigned char ch : bytes) {
     h ^= ch;
     h *= 1099511628211ULL;

@@ -3,6 +3,7 @@
 // or a bed file (docs/architecture.md "Provenance of input files").
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,8 @@ namespace drft {
 // 16 lower-case hex digits: standard FNV-1a 64 of the bytes (offset basis 0xcbf29ce484222325, prime
 // 0x100000001b3), as any FNV implementation computes it. (map_fingerprint is a variant of its own.)
 std::string fnv1a64_hex(const std::string& bytes);
+// The same with another offset basis (map_fingerprint keeps its own, for existing checkpoints).
+std::string fnv1a64_hex(const std::string& bytes, std::uint64_t offset_basis);
 
 // The file's whole content; throws Error when it cannot be read.
 std::string read_file_bytes(const std::string& path);
