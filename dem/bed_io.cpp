@@ -189,6 +189,12 @@ struct RawGrain {
   double mass = -1.0;  // the dump's mass column (< 0: none)
 };
 
+// An atom id read as a number: a whole number that fits a long long, or the file is refused.
+long long atom_id(const LineReader& r, double v) {
+  if (!(std::fabs(v) < 9.0e18) || v != std::floor(v)) bad_file(r.path, r.line, "atom id must be a whole number");
+  return static_cast<long long>(v);
+}
+
 std::vector<RawGrain> read_dump(LineReader& r) {
   std::vector<RawGrain> frame;
   std::string s;
@@ -222,7 +228,7 @@ std::vector<RawGrain> read_dump(LineReader& r) {
       for (double d; ss >> d;) v.push_back(d);
       if (v.empty()) continue;
       if (v.size() < cols.size()) bad_file(r.path, r.line, "atom line has fewer columns than ITEM: ATOMS");
-      RawGrain g{static_cast<long long>(v[static_cast<std::size_t>(cid)]), v[static_cast<std::size_t>(cx)],
+      RawGrain g{atom_id(r, v[static_cast<std::size_t>(cid)]), v[static_cast<std::size_t>(cx)],
                  v[static_cast<std::size_t>(cy)],
                  crad >= 0 ? v[static_cast<std::size_t>(crad)] : 0.5 * v[static_cast<std::size_t>(cdia)]};
       if (cvx >= 0) g.vx = v[static_cast<std::size_t>(cvx)];
@@ -258,11 +264,12 @@ std::vector<RawGrain> read_data(LineReader& r) {
     for (double d; ls >> d;) v.push_back(d);
     if (section == "Atoms") {
       if (v.size() < 7) bad_file(r.path, r.line, "Atoms line needs: id type diameter density x y z");
-      index[static_cast<long long>(v[0])] = out.size();
-      out.push_back({static_cast<long long>(v[0]), v[4], v[5], 0.5 * v[2]});
+      const long long id = atom_id(r, v[0]);
+      index[id] = out.size();
+      out.push_back({id, v[4], v[5], 0.5 * v[2]});
     } else if (section == "Velocities") {
       if (v.size() < 7) bad_file(r.path, r.line, "Velocities line needs: id vx vy vz wx wy wz");
-      const auto it = index.find(static_cast<long long>(v[0]));
+      const auto it = index.find(atom_id(r, v[0]));
       if (it == index.end()) bad_file(r.path, r.line, "velocity for an unknown atom id");
       out[it->second].vx = v[1];
       out[it->second].vy = v[2];
