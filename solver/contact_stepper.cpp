@@ -18,6 +18,20 @@ int DiscOde::rhs(double /*t*/, const double* y, double* ydot) {
   return 0;
 }
 
+int DiscOde::jacobian(double /*t*/, const double* y, double* jac) {
+  // y = (x, z + 1, phi, vx, vz, omega); column-major, jac[i + 6 j] = d ydot_i / d y_j.
+  const ResultantJacobian f = model_.jacobian(from_ode(y));
+  for (int k = 0; k < kStateSize * kStateSize; ++k) jac[k] = 0.0;
+  jac[0 + 6 * 3] = 1.0;  // x' = vx
+  jac[1 + 6 * 4] = 1.0;  // z' = vz
+  jac[2 + 6 * 5] = 1.0;  // phi' = omega
+  const double row_scale[3] = {1.0, 1.0, model_.medium().inv_inertia};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 5; ++j) jac[(3 + i) + 6 * (1 + j)] = row_scale[i] * f.d[i][j];
+  }
+  return 0;
+}
+
 void DiscOde::roots(double /*t*/, const double* y, double* g) {
   contact_event_values(from_ode(y), rest_, g);
 }
@@ -115,6 +129,8 @@ class CvodeStepper : public ContactStepper {
     c.reinits = s.reinits;
     c.error_test_fails = s.error_test_fails;
     c.nonlinear_fails = s.nonlinear_fails;
+    c.lin_setups = s.lin_setups;
+    c.nonlin_iters = s.nonlin_iters;
     return c;
   }
 
@@ -133,6 +149,8 @@ class CvodeStepper : public ContactStepper {
     c.max_steps = o.max_steps;
     c.max_step = o.max_step_scaled;
     c.initial_step = o.initial_step_scaled;
+    c.analytic_jacobian = o.analytic_jacobian;
+    c.tuning = o.cvode;
     return c;
   }
   DiscOde& ode_;

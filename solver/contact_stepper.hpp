@@ -28,6 +28,8 @@ class DiscOde : public OdeSystem {
   DiscOde(const DrftForceModel& model, double rest_speed_scaled) : model_(model), rest_(rest_speed_scaled) {}
   int rhs(double t, const double* y, double* ydot) override;
   void roots(double t, const double* y, double* g) override;
+  bool has_jacobian() const override { return true; }
+  int jacobian(double t, const double* y, double* jac) override;
   long rhs_count = 0;  // evaluations made through rhs()
 
  private:
@@ -47,7 +49,7 @@ struct StepReport {
 
 struct StepperCounts {
   long steps = 0, rhs_evals = 0, root_evals = 0, jac_evals = 0, reinits = 0, error_test_fails = 0,
-       nonlinear_fails = 0;
+       nonlinear_fails = 0, lin_setups = 0, nonlin_iters = 0;
 };
 
 // Told, after each internal step, the interval (t0, t1] it covered (samples between steps).

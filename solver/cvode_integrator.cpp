@@ -12,6 +12,8 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "cvode_compat.hpp"
+#include "lean_vector.hpp"
+#include "small_dense_solver.hpp"
 #include "drft/common/error.hpp"
 
 namespace drft {
@@ -40,6 +42,18 @@ struct MatrixDeleter { void operator()(_generic_SUNMatrix* m) const { SUNMatDest
 struct LinSolDeleter { void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); } };
 struct NonlinSolDeleter { void operator()(_generic_SUNNonlinearSolver* s) const { SUNNonlinSolFree(s); } };
 struct CvodeDeleter { void operator()(void* m) const { CVodeFree(&m); } };
+
+void apply_bdf_tuning(void* mem, const CvodeTuning& t) {
+  check(CVodeSetMaxOrd(mem, t.max_order), "CVodeSetMaxOrd");
+  check(CVodeSetLSetupFrequency(mem, t.lsetup_frequency), "CVodeSetLSetupFrequency");
+  check(CVodeSetJacEvalFrequency(mem, t.jac_eval_frequency), "CVodeSetJacEvalFrequency");
+  check(CVodeSetDeltaGammaMaxLSetup(mem, t.dgmax_lsetup), "CVodeSetDeltaGammaMaxLSetup");
+  check(CVodeSetMaxNonlinIters(mem, t.max_nonlin_iters), "CVodeSetMaxNonlinIters");
+  check(CVodeSetNonlinConvCoef(mem, t.nonlin_conv_coef), "CVodeSetNonlinConvCoef");
+  check(CVodeSetStabLimDet(mem, t.stability_limit_detection ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet");
+  check(CVodeSetEtaFixedStepBounds(mem, t.eta_fixed_min, t.eta_fixed_max), "CVodeSetEtaFixedStepBounds");
+  check(CVodeSetEtaMax(mem, t.eta_max), "CVodeSetEtaMax");
+}
 
 }  // namespace
 
@@ -110,6 +124,18 @@ struct CvodeIntegrator::Impl {
       return -1;
     }
   }
+  // The system's own Jacobian (analytic), copied into CVODE's dense matrix.
+  static int analytic_jac_cb(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector,
+                             N_Vector) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      double* cols = SUNDenseMatrix_Data(J);  // column-major n x n
+      return self->system->jacobian(t, N_VGetArrayPointer(y), cols);
+    } catch (...) {
+      self->error = std::current_exception();
+      return -1;
+    }
+  }
   static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
     auto* self = static_cast<Impl*>(data);
     try {
@@ -130,6 +156,8 @@ struct CvodeIntegrator::Impl {
     CVodeGetNumGEvals(mem.get(), &v); s.root_evals = v;
     CVodeGetNumErrTestFails(mem.get(), &v); s.error_test_fails = v;
     CVodeGetNumNonlinSolvConvFails(mem.get(), &v); s.nonlinear_fails = v;
+    CVodeGetNumNonlinSolvIters(mem.get(), &v); s.nonlin_iters = v;
+    CVodeGetNumLinSolvSetups(mem.get(), &v); s.lin_setups = v;
     if (opt.bdf) {
       CVodeGetNumLinRhsEvals(mem.get(), &v); s.lin_rhs_evals = v;
       CVodeGetNumJacEvals(mem.get(), &v); s.jac_evals = v;
@@ -152,6 +180,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, int n_state, int n_roots, co
   // Fused vector operations: CVODE's Nordsieck updates become one loop instead of a chain of
   // N_VLinearSum calls, which dominates the cost for a 6-component state.
   check(N_VEnableFusedOps_Serial(m.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+  if (options.tuning.lean_vector_ops) detail::use_lean_ops(m.y.get());
   N_VConst(0.0, m.y.get());
   m.mem.reset(check_ptr(CVodeCreate(options.bdf ? CV_BDF : CV_ADAMS, ctx), "CVodeCreate"));
   cvode_compat::silence_errors(m.mem.get(), ctx);
@@ -174,9 +203,13 @@ void CvodeIntegrator::reset(double t0, const double* y0) {
     if (m.opt.initial_step > 0) check(CVodeSetInitStep(mem, m.opt.initial_step), "CVodeSetInitStep");
     if (m.opt.bdf) {
       m.A.reset(check_ptr(SUNDenseMatrix(m.n, m.n, m.ctx.get()), "SUNDenseMatrix"));
-      m.LS.reset(check_ptr(SUNLinSol_Dense(m.y.get(), m.A.get(), m.ctx.get()), "SUNLinSol_Dense"));
+      m.LS.reset(m.opt.tuning.small_dense_solver
+                     ? check_ptr(detail::make_small_dense_solver(m.n, m.ctx.get()), "make_small_dense_solver")
+                     : check_ptr(SUNLinSol_Dense(m.y.get(), m.A.get(), m.ctx.get()), "SUNLinSol_Dense"));
       check(CVodeSetLinearSolver(mem, m.LS.get(), m.A.get()), "CVodeSetLinearSolver");
-      check(CVodeSetJacFn(mem, &Impl::jac_cb), "CVodeSetJacFn");
+      const bool analytic = m.opt.analytic_jacobian && m.system->has_jacobian();
+      check(CVodeSetJacFn(mem, analytic ? &Impl::analytic_jac_cb : &Impl::jac_cb), "CVodeSetJacFn");
+      apply_bdf_tuning(mem, m.opt.tuning);
     } else {
       m.NLS.reset(check_ptr(SUNNonlinSol_FixedPoint(m.y.get(), 0, m.ctx.get()), "SUNNonlinSol_FixedPoint"));
       check(CVodeSetNonlinearSolver(mem, m.NLS.get()), "CVodeSetNonlinearSolver");
@@ -191,6 +224,8 @@ void CvodeIntegrator::reset(double t0, const double* y0) {
     m.totals.jac_evals += c.jac_evals;
     m.totals.error_test_fails += c.error_test_fails;
     m.totals.nonlinear_fails += c.nonlinear_fails;
+    m.totals.lin_setups += c.lin_setups;
+    m.totals.nonlin_iters += c.nonlin_iters;
     check(CVodeReInit(mem, t0, m.y.get()), "CVodeReInit");
   }
   m.totals.reinits += 1;
@@ -259,6 +294,8 @@ CvodeStats CvodeIntegrator::stats() const {
   s.jac_evals += c.jac_evals;
   s.error_test_fails += c.error_test_fails;
   s.nonlinear_fails += c.nonlinear_fails;
+  s.lin_setups += c.lin_setups;
+  s.nonlin_iters += c.nonlin_iters;
   return s;
 }
 

@@ -8,68 +8,136 @@
 #include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
 #include "drft/solver/medium.hpp"
+#include "arc_order.hpp"
+#include "dual.hpp"
+#include "fast_trig.hpp"
 
 namespace drft {
 namespace {
 
 constexpr double kTwoPi = 2.0 * kPi;
+using detail::Dual;
+using detail::value;
+using Dual5 = Dual<5>;  // derivatives with respect to z, phi, vx, vz, omega
 
 // C1 step from 0 (v_n <= -v_reg) to 1 (v_n >= v_reg); w(v) + w(-v) = 1.
-inline double leading_weight(double vn, double v_reg) {
-  if (v_reg <= 0) return vn > 0 ? 1.0 : 0.0;
-  const double u = (vn + v_reg) / (2.0 * v_reg);
-  if (u <= 0) return 0.0;
-  if (u >= 1) return 1.0;
+template <class T>
+T leading_weight(const T& vn, double v_reg) {
+  if (v_reg <= 0) return vn > 0 ? T(1.0) : T(0.0);
+  const T u = (vn + v_reg) / (2.0 * v_reg);
+  if (u <= 0) return T(0.0);
+  if (u >= 1) return T(1.0);
   return u * u * (3.0 - 2.0 * u);
 }
 
 // C1 ramp of the rate-independent term: u(2 - u) for u = |v_p|/v_reg < 1, else exactly 1.
-inline double speed_ramp(double speed, double v_reg) {
-  if (v_reg <= 0 || speed >= v_reg) return 1.0;
-  const double u = speed / v_reg;
+template <class T>
+T speed_ramp(const T& speed, double v_reg) {
+  if (v_reg <= 0 || speed >= v_reg) return T(1.0);
+  const T u = speed / v_reg;
   return u * (2.0 - u);
 }
 
+// sin and cos of a node offset: without a library call for doubles (fast_trig.hpp).
+inline void sincos_of(double x, double& s, double& c) { detail::fast_sincos(x, s, c); }
+template <int N>
+void sincos_of(const Dual<N>& x, Dual<N>& s, Dual<N>& c) {
+  s = sin(x);
+  c = cos(x);
+}
+
+template <class T>
 struct Arc {
-  double lo, hi;  // radians, hi > lo
+  T lo, hi;  // radians, hi > lo
 };
 
 // Pieces of the circular intersection of arc p with the submerged arc s.
-int intersect(const Arc& s, const Arc& p, Arc out[3]) {
+template <class T>
+int intersect(const Arc<T>& s, const Arc<T>& p, Arc<T> out[3]) {
+  using std::max;
+  using std::min;
   int n = 0;
   for (int k = -1; k <= 1; ++k) {
-    const double lo = std::max(s.lo, p.lo + kTwoPi * k);
-    const double hi = std::min(s.hi, p.hi + kTwoPi * k);
+    const T lo = max(s.lo, p.lo + kTwoPi * k);
+    const T hi = min(s.hi, p.hi + kTwoPi * k);
     if (hi > lo) out[n++] = {lo, hi};
   }
   return n;
 }
 
-// Traction contribution of one element (unit-length weight), accumulated into r.
-// r_rel: element position relative to the centre (/R); n: outward normal; v: element velocity;
-// depth: element depth (/R) >= 0; len: element length (/R).
+// The Li-frame angles of rft.hpp (li_angles) for any scalar type, with one reciprocal.
+template <class T>
+struct Li {
+  double s;
+  T c2b, s2b, cg, sg;
+};
+template <class T>
+Li<T> li_angles_of(const T& nx, const T& nz, const T& vx, const T& vz, const T& speed) {
+  const double s = vx > 0 ? 1.0 : (vx < 0 ? -1.0 : (nx < 0 ? -1.0 : 1.0));
+  Li<T> a{s, nz * nz - nx * nx, 2.0 * s * nx * nz, T(1.0), T(0.0)};
+  if (speed > 0) {
+    const T inv = 1.0 / speed;
+    a.cg = (vx < 0 ? -vx : vx) * inv;
+    a.sg = vz * inv;
+  }
+  return a;
+}
+
+template <class T>
+struct AlphaOf {
+  T x, z;
+};
+template <class T>
+T fold(const std::array<double, 9>& k, const Li<T>& a) {
+  return k[0] + k[1] * a.c2b + k[2] * a.s2b + a.cg * (k[3] + k[4] * a.c2b + k[5] * a.s2b) +
+         a.sg * (k[6] + k[7] * a.c2b + k[8] * a.s2b);
+}
+// alpha0 of the model at the angles: the Fourier polynomial, or the table (with its slopes for duals).
+[[gnu::always_inline]] inline AlphaOf<double> alpha_at(const AlphaModel& m, const Li<double>& a) {
+  const AlphaPair p = m.eval_unit(a.c2b, a.s2b, a.cg, a.sg);
+  return {p.x, p.z};
+}
+Dual5 along(double v, double d_beta, double d_gamma, const Dual5& beta, const Dual5& gamma) {
+  Dual5 r(v);
+  for (int i = 0; i < 5; ++i) r.d[i] = d_beta * beta.d[i] + d_gamma * gamma.d[i];
+  return r;
+}
+AlphaOf<Dual5> alpha_at(const AlphaModel& m, const Li<Dual5>& a) {
+  if (m.kind() == AlphaKind::Fourier) return {fold(m.poly_x(), a), fold(m.poly_z(), a)};
+  const Dual5 beta = 0.5 * atan2(a.s2b, a.c2b), gamma = atan2(a.sg, a.cg);
+  const AlphaTable::Gradient g = m.table_data()->eval_gradient(beta.v, gamma.v);
+  return {along(g.value.x, g.d_beta.x, g.d_gamma.x, beta, gamma),
+          along(g.value.z, g.d_beta.z, g.d_gamma.z, beta, gamma)};
+}
+
+// Traction of one element: quasi-static (RFT) force f and inertial force i. n: outward normal;
+// v: element velocity; depth: element depth (/R) >= 0; len: element length (/R).
+template <class T>
 struct ElementLoad {
-  double fx, fz;    // quasi-static (RFT) force
-  double ix, iz;    // inertial force
+  T fx, fz;  // quasi-static (RFT) force
+  T ix, iz;  // inertial force
 };
 
-inline ElementLoad element_load(const ScaledMedium& med, double v_reg, double nx, double nz, double vx,
-                                double vz, double depth, double len) {
-  const double vn = vx * nx + vz * nz;
-  const double w = leading_weight(vn, v_reg);
-  if (w == 0.0) return {0, 0, 0, 0};
-  const double speed = std::sqrt(vx * vx + vz * vz);
-  const double ramp = speed_ramp(speed, v_reg);
-  ElementLoad out{0, 0, 0, 0};
+// leading: the element is known to lead (v_n >= v_reg, weight 1). Inlined into the node loop.
+template <class T>
+[[gnu::always_inline]] inline ElementLoad<T> element_load(const ScaledMedium& med, double v_reg, const T& nx, const T& nz, const T& vx,
+                            const T& vz, const T& depth, const T& len, bool leading = false) {
+  using std::sqrt;
+  const T vn = vx * nx + vz * nz;
+  const T w = leading ? T(1.0) : leading_weight(vn, v_reg);
+  ElementLoad<T> out{T(0.0), T(0.0), T(0.0), T(0.0)};
+  if (w == 0.0) return out;
+  const T speed = sqrt(vx * vx + vz * vz);
+  const T ramp = speed_ramp(speed, v_reg);
   if (ramp > 0 && depth > 0) {
-    const LiAngles a = li_angles(nx, nz, vx, vz, speed);
-    const AlphaPair al = med.alpha.eval_unit(a.c2b, a.s2b, a.cg, a.sg);
-    const double k = w * ramp * med.alpha_scale * depth * len;
+    const Li<T> a = li_angles_of(nx, nz, vx, vz, speed);
+    const AlphaOf<T> al = alpha_at(med.alpha, a);
+    const T k = w * ramp * med.alpha_scale * depth * len;
     out.fx = -a.s * al.x * k;
     out.fz = -al.z * k;
   }
   if (vn > 0 && med.pi_i > 0) {
-    const double k = w * med.pi_i * vn * vn * len;
+    const T k = w * med.pi_i * vn * vn * len;
     out.ix = -k * nx;
     out.iz = -k * nz;
   }
@@ -77,6 +145,165 @@ inline ElementLoad element_load(const ScaledMedium& med, double v_reg, double nx
 }
 
 }  // namespace
+
+// The force sums of arc and polygon mode for a scalar type T (double, or Dual5 for the Jacobian).
+template <class T>
+struct DrftForceModel::Kernel {
+  struct State {
+    T z, phi, vx, vz, omega;
+  };
+  struct Load {
+    T fx{0.0}, fz{0.0}, torque{0.0};
+  };
+  const DrftForceModel& m;
+
+  Load arc(const State& s) const;
+  // transition: a thin transition piece (its rule); leading: every point of the part leads.
+  void integrate_arc(const State& s, const Arc<T>& part, const detail::ArcFeatures& features, bool transition,
+                     bool leading, Load& r) const;
+  int order(const Arc<T>& part, const detail::ArcFeatures& features, bool transition) const;
+  void add_node(const State& s, const T& c, const T& sn, const T& len, bool leading, Load& r) const;
+  Load polygon(const State& s) const;
+  void add_segment(const State& s, T ax, T az, T bx, T bz, const T& nx, const T& nz, Load& r) const;
+};
+
+template <class T>
+typename DrftForceModel::Kernel<T>::Load DrftForceModel::Kernel<T>::arc(const State& s) const {
+  using std::acos;
+  using std::atan2;
+  using std::sqrt;
+  // Submerged arc: depth z + sin(psi) > 0, centred on psi = pi/2 (straight down).
+  const T half = s.z >= 1.0 ? T(kPi) : acos(-s.z);
+  const Arc<T> submerged{kPi / 2 - half, kPi / 2 + half};
+
+  // Leading pieces around the centre-velocity direction psi_v (v.n = |v_c| cos(psi - psi_v)).
+  const T vc = sqrt(s.vx * s.vx + s.vz * s.vz);
+  const double v_reg = m.opt_.v_reg;
+  Arc<T> pieces[3];
+  int n_pieces = 0;
+  const T psi_v = vc > 0 ? atan2(s.vz, s.vx) : T(kPi / 2);
+  if (v_reg <= 0) {
+    if (vc == 0.0) return {};
+    pieces[n_pieces++] = {psi_v - kPi / 2, psi_v + kPi / 2};
+  } else if (vc > v_reg) {
+    const T a_in = acos(v_reg / vc);  // beyond: fully leading
+    const T a_out = kPi - a_in;       // beyond: fully trailing
+    pieces[n_pieces++] = {psi_v - a_in, psi_v + a_in};
+    pieces[n_pieces++] = {psi_v + a_in, psi_v + a_out};
+    pieces[n_pieces++] = {psi_v - a_out, psi_v - a_in};
+  } else {
+    pieces[n_pieces++] = {psi_v - kPi, psi_v + kPi};  // all in the smooth transition
+  }
+
+  Load r;
+  const detail::ArcFeatures features =
+      detail::arc_features(value(s.vx), value(s.vz), value(s.omega), value(psi_v), v_reg, m.med_.pi_i > 0);
+  const bool first_leads = v_reg <= 0 || vc > v_reg;  // piece 0 is the fully leading one
+  for (int p = 0; p < n_pieces; ++p) {
+    Arc<T> parts[3];
+    const int n_parts = intersect(submerged, pieces[p], parts);
+    for (int q = 0; q < n_parts; ++q) {
+      integrate_arc(s, parts[q], features, p > 0, p == 0 && first_leads, r);  // pieces 1, 2: transitions
+    }
+  }
+  return r;
+}
+
+template <class T>
+int DrftForceModel::Kernel<T>::order(const Arc<T>& part, const detail::ArcFeatures& features, bool transition) const {
+  const int full = std::max(1, transition ? m.opt_.transition_order : m.opt_.order);
+  if (!m.opt_.adaptive_order) return full;
+  // At least degree 5 (main piece) or 7 (transitions: the cubic leading weight times the depth and
+  // v_n^2 terms) integrated exactly.
+  return detail::piece_order(features, m.entire_half_width_.data(), m.pole_rho_.data(), value(part.lo),
+                             value(part.hi), transition ? 4 : 3, full);
+}
+
+template <class T>
+void DrftForceModel::Kernel<T>::integrate_arc(const State& s, const Arc<T>& part, const detail::ArcFeatures& features,
+                                              bool transition, bool leading, Load& r) const {
+  using std::cos;
+  using std::sin;
+  const T mid = 0.5 * (part.lo + part.hi), hw = 0.5 * (part.hi - part.lo);
+  const GaussRule& rule = m.rules_[static_cast<std::size_t>(order(part, features, transition))];
+  const T cm = cos(mid), sm = sin(mid);
+  if (rule.w_centre > 0) add_node(s, cm, sm, hw * rule.w_centre, leading, r);
+  for (std::size_t i = 0; i < rule.x.size(); ++i) {
+    // psi = mid +- hw x_i by angle addition: one sincos per symmetric pair.
+    T co, so;
+    sincos_of(hw * rule.x[i], so, co);
+    const T len = hw * rule.w[i];
+    add_node(s, cm * co - sm * so, sm * co + cm * so, len, leading, r);
+    add_node(s, cm * co + sm * so, sm * co - cm * so, len, leading, r);
+  }
+}
+
+template <class T>
+void DrftForceModel::Kernel<T>::add_node(const State& s, const T& c, const T& sn, const T& len, bool leading,
+                                         Load& r) const {
+  const T depth = s.z + sn;
+  if (depth <= 0) return;
+  const T vx = s.vx - s.omega * sn, vz = s.vz + s.omega * c;
+  const ElementLoad<T> e = element_load(m.med_, m.opt_.v_reg, c, sn, vx, vz, depth, len, leading);
+  const T fx = e.fx + e.ix, fz = e.fz + e.iz;
+  r.fx += fx;
+  r.fz += fz;
+  r.torque += c * fz - sn * fx;
+}
+
+template <class T>
+typename DrftForceModel::Kernel<T>::Load DrftForceModel::Kernel<T>::polygon(const State& s) const {
+  using std::cos;
+  using std::sin;
+  // Vertex k at phi + k dpsi and the normal of side k at phi + (k + 1/2) dpsi, by angle addition
+  // from one sincos of phi and the rotations tabulated at construction.
+  const std::size_t n = m.polygon_c_.size() / 2;
+  const T cp = cos(s.phi), sp = sin(s.phi);
+  auto at = [&](std::size_t j, T& x, T& z) {
+    x = cp * m.polygon_c_[j] - sp * m.polygon_s_[j];
+    z = sp * m.polygon_c_[j] + cp * m.polygon_s_[j];
+  };
+  Load r;
+  T ax, az, bx, bz, nx, nz;
+  at(0, ax, az);
+  for (std::size_t k = 0; k < n; ++k) {
+    at(2 * k + 1, nx, nz);
+    at(k + 1 < n ? 2 * k + 2 : 0, bx, bz);
+    add_segment(s, ax, az, bx, bz, nx, nz, r);
+    ax = bx;
+    az = bz;
+  }
+  return r;
+}
+
+template <class T>
+void DrftForceModel::Kernel<T>::add_segment(const State& s, T ax, T az, T bx, T bz, const T& nx, const T& nz,
+                                            Load& r) const {
+  using std::sqrt;
+  T da = s.z + az, db = s.z + bz;
+  if (da <= 0 && db <= 0) return;
+  // Clip to the submerged part (depth is linear along the segment; physics.md §5.3).
+  if (da <= 0 || db <= 0) {
+    const T f = da / (da - db);  // crossing point P1 + f (P2 - P1)
+    const T cx = ax + f * (bx - ax), cz = az + f * (bz - az);
+    if (da <= 0) {
+      ax = cx; az = cz; da = T(0.0);
+    } else {
+      bx = cx; bz = cz; db = T(0.0);
+    }
+  }
+  const T len = sqrt((bx - ax) * (bx - ax) + (bz - az) * (bz - az));
+  if (len <= 0 || da + db <= 0) return;
+  const T mx = 0.5 * (ax + bx), mz = 0.5 * (az + bz);
+  const T vx = s.vx - s.omega * mz, vz = s.vz + s.omega * mx;
+  // RFT load with depth averaged over the kept part, acting at the trapezoid centroid.
+  const ElementLoad<T> e = element_load(m.med_, m.opt_.v_reg, nx, nz, vx, vz, 0.5 * (da + db), len);
+  const T sbar = (da + 2.0 * db) / (3.0 * (da + db));  // fraction of the way from a to b
+  const T qx = ax + sbar * (bx - ax), qz = az + sbar * (bz - az);
+  r.fx += e.fx + e.ix;
+  r.fz += e.fz + e.iz;
+  r.torque += (qx * e.fz - qz * e.fx) + (mx * e.iz - mz * e.ix);
+}
 
 ScaledMedium scale_medium(const Medium& medium, const Projectile& p) {
   ScaledMedium s;
@@ -98,69 +325,10 @@ void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weig
   gsl_integration_glfixed_table_free(t);
 }
 
-DrftForceModel::DrftForceModel(ScaledMedium medium, ForceModelOptions options)
-    : med_(std::move(medium)), opt_(options) {
-  main_rule_ = make_rule(opt_.order);
-  transition_rule_ = make_rule(opt_.transition_order);
-}
-
-Resultant DrftForceModel::resultant(const ScaledState& s) const {
-  if (s.z + 1.0 <= 0.0) return {};  // not touching the surface
-  // Evaluate in the canonical frame moving toward +x and mirror back, so that the
-  // force is exactly (bitwise) mirror-symmetric: x -> -x, vx -> -vx, omega -> -omega,
-  // phi -> -phi (the polygon's vertex set is mirror-symmetric for even N).
-  if (std::signbit(s.vx)) {
-    ScaledState m = s;
-    m.x = -s.x;
-    m.vx = -s.vx;
-    m.omega = -s.omega;
-    m.phi = -s.phi;
-    Resultant r = opt_.mode == IntegrationMode::Arc ? arc(m) : polygon(m);
-    r.fx = -r.fx;
-    r.torque = -r.torque;
-    return r;
-  }
-  return opt_.mode == IntegrationMode::Arc ? arc(s) : polygon(s);
-}
-
-Resultant DrftForceModel::arc(const ScaledState& s) const {
-  // Submerged arc: depth z + sin(psi) > 0, centred on psi = pi/2 (straight down).
-  const double half = s.z >= 1.0 ? kPi : std::acos(-s.z);
-  const Arc submerged{kPi / 2 - half, kPi / 2 + half};
-
-  // Leading pieces around the centre-velocity direction psi_v (v.n = |v_c| cos(psi - psi_v)).
-  const double vc = std::sqrt(s.vx * s.vx + s.vz * s.vz);
-  const double v_reg = opt_.v_reg;
-  Arc pieces[3];
-  int n_pieces = 0;
-  const double psi_v = vc > 0 ? std::atan2(s.vz, s.vx) : kPi / 2;
-  if (v_reg <= 0) {
-    if (vc == 0) return {};
-    pieces[n_pieces++] = {psi_v - kPi / 2, psi_v + kPi / 2};
-  } else if (vc > v_reg) {
-    const double a_in = std::acos(v_reg / vc);  // beyond: fully leading
-    const double a_out = kPi - a_in;            // beyond: fully trailing
-    pieces[n_pieces++] = {psi_v - a_in, psi_v + a_in};
-    pieces[n_pieces++] = {psi_v + a_in, psi_v + a_out};
-    pieces[n_pieces++] = {psi_v - a_out, psi_v - a_in};
-  } else {
-    pieces[n_pieces++] = {psi_v - kPi, psi_v + kPi};  // all in the smooth transition
-  }
-
-  Resultant r;
-  for (int p = 0; p < n_pieces; ++p) {
-    Arc parts[3];
-    const int n_parts = intersect(submerged, pieces[p], parts);
-    const Rule& rule = p == 0 ? main_rule_ : transition_rule_;  // pieces 1, 2: thin transitions
-    for (int q = 0; q < n_parts; ++q) integrate_arc(s, parts[q].lo, parts[q].hi, rule, r);
-  }
-  return r;
-}
-
-DrftForceModel::Rule DrftForceModel::make_rule(int order) {
+GaussRule GaussRule::make(int order) {
   std::vector<double> nodes, weights;
   gauss_legendre(std::max(1, order), nodes, weights);
-  Rule r;
+  GaussRule r;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (std::fabs(nodes[i]) < 1e-15) {
       r.w_centre = weights[i];
@@ -172,59 +340,67 @@ DrftForceModel::Rule DrftForceModel::make_rule(int order) {
   return r;
 }
 
-void DrftForceModel::integrate_arc(const ScaledState& s, double lo, double hi, const Rule& rule,
-                                   Resultant& r) const {
-  const double mid = 0.5 * (lo + hi), hw = 0.5 * (hi - lo);
-  const double cm = std::cos(mid), sm = std::sin(mid);
-  auto node = [&](double c, double sn, double weight) {
-    const double depth = s.z + sn;
-    if (depth <= 0) return;
-    const double vx = s.vx - s.omega * sn, vz = s.vz + s.omega * c;
-    const ElementLoad e = element_load(med_, opt_.v_reg, c, sn, vx, vz, depth, hw * weight);
-    const double fx = e.fx + e.ix, fz = e.fz + e.iz;
-    r.fx += fx;
-    r.fz += fz;
-    r.torque += c * fz - sn * fx;
-  };
-  if (rule.w_centre > 0) node(cm, sm, rule.w_centre);
-  for (std::size_t i = 0; i < rule.x.size(); ++i) {
-    // psi = mid +- hw x_i by angle addition: one sincos per symmetric pair.
-    const double off = hw * rule.x[i];
-    const double co = std::cos(off), so = std::sin(off);
-    node(cm * co - sm * so, sm * co + cm * so, rule.w[i]);
-    node(cm * co + sm * so, sm * co - cm * so, rule.w[i]);
+DrftForceModel::DrftForceModel(ScaledMedium medium, ForceModelOptions options)
+    : med_(std::move(medium)), opt_(options) {
+  const int n_max = std::max({1, opt_.order, opt_.transition_order});
+  rules_.reserve(static_cast<std::size_t>(n_max) + 1);
+  rules_.emplace_back();  // no 0-point rule
+  for (int n = 1; n <= n_max; ++n) rules_.push_back(GaussRule::make(n));
+  entire_half_width_ = detail::entire_half_widths(n_max);
+  pole_rho_ = detail::pole_rho_minima(n_max);
+  const int sides = std::max(3, opt_.segments);
+  for (int j = 0; j < 2 * sides; ++j) {
+    const double a = kPi * j / sides;  // vertices at even j, side normals at odd j
+    polygon_c_.push_back(std::cos(a));
+    polygon_s_.push_back(std::sin(a));
   }
 }
 
-Resultant DrftForceModel::polygon(const ScaledState& s) const {
-  const int n = std::max(3, opt_.segments);
-  const double dpsi = kTwoPi / n;
-  Resultant r;
-  for (int k = 0; k < n; ++k) {
-    const double p1 = s.phi + dpsi * k, p2 = p1 + dpsi, pm = p1 + 0.5 * dpsi;
-    double ax = std::cos(p1), az = std::sin(p1), bx = std::cos(p2), bz = std::sin(p2);
-    double da = s.z + az, db = s.z + bz;
-    if (da <= 0 && db <= 0) continue;
-    // Clip to the submerged part (depth is linear along the segment; physics.md §5.3).
-    if (da <= 0 || db <= 0) {
-      const double f = da / (da - db);  // crossing point P1 + f (P2 - P1)
-      const double cx = ax + f * (bx - ax), cz = az + f * (bz - az);
-      if (da <= 0) { ax = cx; az = cz; da = 0.0; } else { bx = cx; bz = cz; db = 0.0; }
-    }
-    const double len = std::sqrt((bx - ax) * (bx - ax) + (bz - az) * (bz - az));
-    if (len <= 0 || da + db <= 0) continue;
-    const double nx = std::cos(pm), nz = std::sin(pm);
-    const double mx = 0.5 * (ax + bx), mz = 0.5 * (az + bz);
-    const double vx = s.vx - s.omega * mz, vz = s.vz + s.omega * mx;
-    // RFT load with depth averaged over the kept part, acting at the trapezoid centroid.
-    const ElementLoad e = element_load(med_, opt_.v_reg, nx, nz, vx, vz, 0.5 * (da + db), len);
-    const double sbar = (da + 2.0 * db) / (3.0 * (da + db));  // fraction of the way from a to b
-    const double qx = ax + sbar * (bx - ax), qz = az + sbar * (bz - az);
-    r.fx += e.fx + e.ix;
-    r.fz += e.fz + e.iz;
-    r.torque += (qx * e.fz - qz * e.fx) + (mx * e.iz - mz * e.ix);
+namespace {
+
+// The mirror image x -> -x: odd components (x, phi, vx, omega) negated, signed zeros included.
+ScaledState mirrored(const ScaledState& s) {
+  ScaledState m = s;
+  m.x = -s.x;
+  m.vx = -s.vx;
+  m.omega = -s.omega;
+  m.phi = -s.phi;
+  return m;
+}
+
+}  // namespace
+
+Resultant DrftForceModel::resultant(const ScaledState& s) const {
+  if (s.z + 1.0 <= 0.0) return {};  // not touching the surface
+  // Evaluate in the canonical frame moving toward +x and mirror back, so that the
+  // force is exactly (bitwise) mirror-symmetric: x -> -x, vx -> -vx, omega -> -omega,
+  // phi -> -phi (the polygon's vertex set is mirror-symmetric for even N).
+  const bool mirror = std::signbit(s.vx);
+  const ScaledState c = mirror ? mirrored(s) : s;
+  const Kernel<double> k{*this};
+  const Kernel<double>::State ks{c.z, c.phi, c.vx, c.vz, c.omega};
+  const auto l = opt_.mode == IntegrationMode::Arc ? k.arc(ks) : k.polygon(ks);
+  return {mirror ? -l.fx : l.fx, l.fz, mirror ? -l.torque : l.torque};
+}
+
+ResultantJacobian DrftForceModel::jacobian(const ScaledState& s) const {
+  ResultantJacobian out;
+  if (s.z + 1.0 <= 0.0) return out;
+  const bool mirror = std::signbit(s.vx);
+  const ScaledState c = mirror ? mirrored(s) : s;
+  const Kernel<Dual5> k{*this};
+  const Kernel<Dual5>::State ks{Dual5::variable(c.z, 0), Dual5::variable(c.phi, 1), Dual5::variable(c.vx, 2),
+                                Dual5::variable(c.vz, 3), Dual5::variable(c.omega, 4)};
+  const auto l = opt_.mode == IntegrationMode::Arc ? k.arc(ks) : k.polygon(ks);
+  // Mirrored back: rows fx, torque and columns phi, vx, omega are odd.
+  const double row_sign[3] = {mirror ? -1.0 : 1.0, 1.0, mirror ? -1.0 : 1.0};
+  const double col_sign[5] = {1.0, mirror ? -1.0 : 1.0, mirror ? -1.0 : 1.0, 1.0, mirror ? -1.0 : 1.0};
+  const Dual5* rows[3] = {&l.fx, &l.fz, &l.torque};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 5; ++j) out.d[i][j] = row_sign[i] * col_sign[j] * rows[i]->d[j];
   }
-  return r;
+  out.value = {row_sign[0] * l.fx.v, l.fz.v, row_sign[2] * l.torque.v};
+  return out;
 }
 
 }  // namespace drft

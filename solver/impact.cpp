@@ -250,6 +250,8 @@ ImpactResult ImpactSolver::solve(const LaunchSpec& launch) {
   res.stats.reinits = c1.reinits - c0.reinits;
   res.stats.error_test_fails = c1.error_test_fails - c0.error_test_fails;
   res.stats.nonlinear_fails = c1.nonlinear_fails - c0.nonlinear_fails;
+  res.stats.lin_setups = c1.lin_setups - c0.lin_setups;
+  res.stats.nonlin_iters = c1.nonlin_iters - c0.nonlin_iters;
   res.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

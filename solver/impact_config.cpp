@@ -33,6 +33,7 @@ ForceModelOptions read_integration(ConfigReader& r, SolverMethod method) {
   f.transition_order = static_cast<int>(r.integer("transition_order", f.transition_order, 1, 100));
   f.segments = static_cast<int>(r.integer("segments", f.segments, 3, 100000));
   f.v_reg = r.number("v_reg_scaled", f.v_reg, Range::closed(0.0, 1.0));
+  f.adaptive_order = r.boolean("adaptive_order", f.adaptive_order);
   r.finish();
   return f;
 }
@@ -49,6 +50,7 @@ SolverOptions read_solver_options(ConfigReader& r) {
   s.dt_scaled = r.number("dt_scaled", s.dt_scaled, Range::open_closed(0.0, 1.0));
   s.max_step_scaled = r.number("max_step_scaled", s.max_step_scaled, Range::open_closed(0.0, 1e6));
   s.initial_step_scaled = r.number("initial_step_scaled", s.initial_step_scaled, Range::open_closed(0.0, 1.0));
+  s.analytic_jacobian = r.choice("jacobian", "analytic", {"analytic", "difference_quotient"}) == "analytic";
   if (s.method == SolverMethod::FixedRk4) {
     check_bound({r.path_of("dt_scaled"), s.dt_scaled, s.t_max_scaled / s.dt_scaled,
                  "fixed steps over t_max_scaled " + short_number(s.t_max_scaled), kMaxFixedSteps,
@@ -155,10 +157,12 @@ Json solver_options_to_json(const SolverOptions& s) {
           {"dt_scaled", s.dt_scaled},
           {"max_step_scaled", s.max_step_scaled},
           {"initial_step_scaled", s.initial_step_scaled},
+          {"jacobian", s.analytic_jacobian ? "analytic" : "difference_quotient"},
           {"integration",
            {{"mode", s.integration.mode == IntegrationMode::Arc ? "arc" : "polygon"},
             {"order", s.integration.order},
             {"transition_order", s.integration.transition_order},
+            {"adaptive_order", s.integration.adaptive_order},
             {"segments", s.integration.segments},
             {"v_reg_scaled", s.integration.v_reg}}}};
 }

@@ -1,5 +1,6 @@
 #include "drft/solver/rft.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -86,6 +87,23 @@ AlphaPair AlphaTable::eval(double beta, double gamma) const {
   gsl_spline2d_eval_e(gsl_->x, g, b, nullptr, nullptr, &vx);
   gsl_spline2d_eval_e(gsl_->z, g, b, nullptr, nullptr, &vz);
   return {vx, vz};
+}
+
+AlphaTable::Gradient AlphaTable::eval_gradient(double beta, double gamma) const {
+  Gradient g;
+  g.value = eval(beta, gamma);
+  const double b = std::min(std::max(beta, beta_.front()), beta_.back());
+  const double c = std::min(std::max(gamma, gamma_.front()), gamma_.back());
+  // GSL's x axis is gamma, its y axis beta (constructor). A clamped axis has no slope.
+  if (c == gamma) {
+    gsl_spline2d_eval_deriv_x_e(gsl_->x, c, b, nullptr, nullptr, &g.d_gamma.x);
+    gsl_spline2d_eval_deriv_x_e(gsl_->z, c, b, nullptr, nullptr, &g.d_gamma.z);
+  }
+  if (b == beta) {
+    gsl_spline2d_eval_deriv_y_e(gsl_->x, c, b, nullptr, nullptr, &g.d_beta.x);
+    gsl_spline2d_eval_deriv_y_e(gsl_->z, c, b, nullptr, nullptr, &g.d_beta.z);
+  }
+  return g;
 }
 
 // ---------------------------------------------------------------------------

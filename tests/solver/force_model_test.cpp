@@ -6,12 +6,15 @@
 // (every element does negative work, §6.5).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
 #include "drft/common/units.hpp"
 #include "drft/solver/force_model.hpp"
+#include "../../solver/fast_trig.hpp"
 
 namespace drft {
 namespace {
@@ -359,6 +362,61 @@ TEST(ForceModelEnergy, PowerNeverPositive) {
                                   << ") omega " << s.omega;
     }
   }
+}
+
+// Fewer points on short arc pieces (adaptive_order) keep the quadrature converged: against 48-point
+// rules on every piece, the adaptive resultant is within 1e-9 of the force scale (goal 1e-10 per piece),
+// or within twice the error of the fixed 16 + 8 rules where those are less accurate (kinks of a rolling
+// contact, where the adaptive choice keeps the full rules).
+TEST(ForceModelGaussLegendre, AdaptiveOrderKeepsTheQuadratureError) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ForceModelOptions adaptive, full, ref;
+  full.adaptive_order = false;
+  ref.adaptive_order = false;
+  ref.order = ref.transition_order = 48;
+  const ScaledMedium med = unit_medium(0.3);
+  const DrftForceModel ma(med, adaptive), mf(med, full), mr(med, ref);
+  double worst = 0;
+  int within = 0;
+  for (int i = 0; i < 3000; ++i) {
+    ScaledState s;
+    s.z = std::pow(u(rng), 3) * 2.5 - 1.0 + 1e-4;  // many shallow states, as at entry
+    s.phi = kPi * (2 * u(rng) - 1);
+    const double speed = i % 4 == 0 ? 0.05 * u(rng) : 25 * u(rng), dir = kPi * (2 * u(rng) - 1);
+    s.vx = speed * std::cos(dir);
+    s.vz = speed * std::sin(dir);
+    s.omega = (i % 3 == 0 ? 1.0 : 0.2) * speed * (2 * u(rng) - 1);
+    const Resultant a = ma.resultant(s), f = mf.resultant(s), r = mr.resultant(s);
+    const double scale = std::fabs(r.fx) + std::fabs(r.fz) + std::fabs(r.torque);
+    const double ea = std::fabs(a.fx - r.fx) + std::fabs(a.fz - r.fz) + std::fabs(a.torque - r.torque);
+    const double ef = std::fabs(f.fx - r.fx) + std::fabs(f.fz - r.fz) + std::fabs(f.torque - r.torque);
+    EXPECT_LE(ea, std::max(1e-9 * scale, 2 * ef)) << "z " << s.z << " v (" << s.vx << ", " << s.vz << ") omega "
+                                                   << s.omega;
+    if (ea > 1e-9 * scale && ea > 2 * ef) {
+      std::printf("  z %.17g phi %.17g v (%.17g, %.17g) omega %.17g: %.3e (fixed %.3e)\n", s.z, s.phi, s.vx, s.vz, s.omega,
+                  ea / scale, ef / scale);
+    }
+    worst = std::max(worst, ea / std::max(scale, 1e-300));
+    within += ea <= 1e-10 * scale ? 1 : 0;
+  }
+  std::printf("[ adaptive order ] worst relative error %.2e, %d of 3000 states within 1e-10\n", worst, within);
+}
+
+TEST(ForceModelTrig, FastSincosMatchesTheLibrary) {
+  // The node offsets reach |x| <= pi (a full circle near rest); tested to 4 pi, both signs.
+  double worst = 0;
+  for (int i = -400000; i <= 400000; ++i) {
+    const double x = 4 * kPi * i / 400000.0 + 1e-7 * (i % 7);
+    double s = 0, c = 0;
+    detail::fast_sincos(x, s, c);
+    worst = std::max({worst, std::fabs(s - std::sin(x)), std::fabs(c - std::cos(x))});
+    double sm = 0, cm = 0;
+    detail::fast_sincos(-x, sm, cm);
+    ASSERT_EQ(sm, -s) << x;  // odd and even, bit for bit
+    ASSERT_EQ(cm, c) << x;
+  }
+  EXPECT_LT(worst, 3e-16);
 }
 
 TEST(ForceModelGaussLegendre, RuleIntegratesPolynomialsExactly) {

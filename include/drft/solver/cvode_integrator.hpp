@@ -16,6 +16,26 @@ class OdeSystem {
   // Return 0 on success, > 0 for a recoverable failure (CVODE retries with a smaller step).
   virtual int rhs(double t, const double* y, double* ydot) = 0;
   virtual void roots(double t, const double* y, double* g) = 0;
+  // The Jacobian df/dy at (t, y), column-major n x n into jac (jac[i + n j] = df_i/dy_j); the same
+  // return codes as rhs. Only called when has_jacobian() (else CVODE gets a difference quotient).
+  virtual bool has_jacobian() const { return false; }
+  virtual int jacobian(double /*t*/, const double* /*y*/, double* /*jac*/) { return -1; }
+};
+
+// CVODE's step-size, order and Newton settings (docs/benchmarks.md, "CVODE settings": chosen on
+// the default grid). Defaults are CVODE's own unless noted there.
+struct CvodeTuning {
+  int max_order = 5;               // BDF order limit (CVodeSetMaxOrd)
+  long lsetup_frequency = 20;      // steps between linear-solver setups (msbp)
+  long jac_eval_frequency = 51;    // steps between Jacobian evaluations (msbj)
+  double dgmax_lsetup = 0.3;       // relative change of gamma that forces a setup
+  int max_nonlin_iters = 3;        // Newton iterations per step attempt
+  double nonlin_conv_coef = 0.1;   // Newton convergence test coefficient
+  bool stability_limit_detection = false;  // BDF stability limit detection (orders >= 3)
+  double eta_fixed_min = 0.0, eta_fixed_max = 1.5;  // keep the step when the ratio is in this range
+  double eta_max = 10.0;           // largest step growth in general steps
+  bool lean_vector_ops = true;     // plain-loop vector operations (lean_vector.hpp), not the library's
+  bool small_dense_solver = true;  // fixed-size LU (small_dense_solver.hpp), not SUNLinSol_Dense
 };
 
 struct CvodeOptions {
@@ -26,12 +46,15 @@ struct CvodeOptions {
   double max_step = 0.0;    // 0 = unlimited
   double initial_step = 0.0;  // first step after each reset; 0 = CVODE's own estimate
   double jacobian_scale = 1e-2;  // difference-quotient increment: sqrt(eps) * max(|y_j|, this)
+  bool analytic_jacobian = true;  // the system's jacobian() when it has one, else the quotient
+  CvodeTuning tuning;
 };
 
 struct CvodeStats {
   long steps = 0, rhs_evals = 0;
   long lin_rhs_evals = 0;  // RHS evaluations for difference-quotient Jacobians
   long root_evals = 0, jac_evals = 0;
+  long lin_setups = 0, nonlin_iters = 0;
   long error_test_fails = 0, nonlinear_fails = 0, reinits = 0;
 };
 

@@ -24,6 +24,9 @@ struct ForceModelOptions {
   IntegrationMode mode = IntegrationMode::Arc;
   int order = 16;        // Gauss-Legendre points on the fully leading arc piece (arc mode; D9)
   int transition_order = 8;  // Gauss-Legendre points on each thin leading/trailing transition piece
+  // Fewer points on a piece where the integrand is smooth enough for them to meet a quadrature
+  // goal of 1e-10 relative (solver/arc_order.hpp); false = always the full orders.
+  bool adaptive_order = true;
   int segments = 20;     // polygon sides (polygon mode; 20 reproduces the seed paper)
   double v_reg = 5e-3;   // smoothing speed / sqrt(gR) for the leading switch and the ramp; 0 = sharp
 };
@@ -42,27 +45,39 @@ struct ScaledMedium {
 };
 ScaledMedium scale_medium(const Medium& medium, const Projectile& p);
 
+// Partial derivatives of the resultant with respect to the scaled state (x does not enter):
+// d[row][col], rows fx, fz, torque; columns z, phi, vx, vz, omega.
+struct ResultantJacobian {
+  Resultant value;
+  double d[3][5] = {};
+};
+
+// A Gauss-Legendre rule stored as its symmetric pairs (+-x_i, w_i) plus an optional centre node.
+struct GaussRule {
+  std::vector<double> x, w;  // x_i > 0
+  double w_centre = 0;       // weight of the node at 0 (odd orders)
+  static GaussRule make(int order);
+};
+
 class DrftForceModel {
  public:
   DrftForceModel(ScaledMedium medium, ForceModelOptions options);
   Resultant resultant(const ScaledState& s) const;
+  // The resultant and its exact derivatives (forward-mode automatic differentiation of the
+  // same quadrature or polygon sum that resultant() evaluates).
+  ResultantJacobian jacobian(const ScaledState& s) const;
   const ForceModelOptions& options() const { return opt_; }
   const ScaledMedium& medium() const { return med_; }
 
  private:
-  Resultant arc(const ScaledState& s) const;
-  Resultant polygon(const ScaledState& s) const;
+  template <class T>
+  struct Kernel;
   ScaledMedium med_;
   ForceModelOptions opt_;
-  // Gauss-Legendre rule stored as its symmetric pairs (+-x_i, w_i) plus an optional centre node.
-  struct Rule {
-    std::vector<double> x, w;  // x_i > 0
-    double w_centre = 0;       // weight of the node at 0 (odd orders)
-  };
-  static Rule make_rule(int order);
-  // Integrate the traction over [lo, hi] with the rule, accumulating into r.
-  void integrate_arc(const ScaledState& s, double lo, double hi, const Rule& rule, Resultant& r) const;
-  Rule main_rule_, transition_rule_;
+  std::vector<GaussRule> rules_;  // rules_[n]: the n-point rule, n = 1 .. max(order, transition_order)
+  // [n] for n points: the widest smooth piece and the nearest branch point allowed (solver/arc_order.hpp).
+  std::vector<double> entire_half_width_, pole_rho_;
+  std::vector<double> polygon_c_, polygon_s_;  // cos, sin of j pi / segments, j = 0 .. 2 segments - 1
 };
 
 // Gauss-Legendre nodes and weights on [-1, 1] (GSL), order n >= 1.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "drft/common/outcome.hpp"
+#include "drft/solver/cvode_integrator.hpp"
 #include "drft/solver/force_model.hpp"
 #include "drft/solver/medium.hpp"
 #include "drft/solver/projectile.hpp"
@@ -27,6 +28,9 @@ struct SolverOptions {
   // First adaptive step of each contact phase. CVODE's own estimate sees zero force at
   // entry and can take a first step deep into the bed (docs/physics.md, "Integration").
   double initial_step_scaled = 1e-4;
+  // BDF Newton matrix from the exact Jacobian of the force model (true) or a difference quotient.
+  bool analytic_jacobian = true;
+  CvodeTuning cvode;  // BDF order, setup and step-ratio settings (not read from configs)
   ForceModelOptions integration;
 };
 
@@ -85,6 +89,8 @@ struct SolverStats {
   long reinits = 0;        // integrator (re)initialisations at mode switches
   long error_test_fails = 0;
   long nonlinear_fails = 0;
+  long lin_setups = 0;     // Newton-matrix setups (BDF)
+  long nonlin_iters = 0;   // Newton iterations
   double wall_seconds = 0;
 };
 

@@ -46,6 +46,12 @@ class AlphaTable {
   AlphaTable& operator=(const AlphaTable&) = delete;
 
   AlphaPair eval(double beta, double gamma) const;
+  // The value and its partial derivatives d/dbeta, d/dgamma [kg/m^3/rad] (zero outside the table,
+  // where eval clamps).
+  struct Gradient {
+    AlphaPair value, d_beta, d_gamma;
+  };
+  Gradient eval_gradient(double beta, double gamma) const;
   const std::vector<double>& beta() const { return beta_; }
   const std::vector<double>& gamma() const { return gamma_; }
   const std::vector<double>& alpha0_x() const { return ax_; }
@@ -77,6 +83,10 @@ class AlphaModel {
   // Same, from the double angle of beta and the unit direction of gamma:
   // c2b = cos 2beta, s2b = sin 2beta, cg = cos gamma (>= 0), sg = sin gamma. No trig calls
   // for the Fourier model (hot path of the force model).
+  // The folded polynomial coefficients of the Fourier form (zeta0 included; see eval_unit).
+  const std::array<double, 9>& poly_x() const { return poly_x_; }
+  const std::array<double, 9>& poly_z() const { return poly_z_; }
+
   AlphaPair eval_unit(double c2b, double s2b, double cg, double sg) const {
     if (kind_ == AlphaKind::Table) return eval_table_unit(c2b, s2b, cg, sg);
     // alpha = k0 + k1 c2b + k2 s2b + cg (k3 + k4 c2b + k5 s2b) + sg (k6 + k7 c2b + k8 s2b)

@@ -1,0 +1,37 @@
+// Private: sine and cosine of one angle together, for the node offsets of the arc quadrature
+// (force_model.cpp), without a library call. Reduction by multiples of pi/2 (Cody-Waite, pi/2 in two
+// parts) to |r| <= pi/4, then the fdlibm minimax kernels (k_sin.c, k_cos.c): absolute error below
+// 3e-16 for |x| <= 4 pi (tested in force_model_test.cpp). Not for large arguments.
+#pragma once
+
+#include <cmath>
+
+namespace drft::detail {
+
+inline void fast_sincos(double x, double& s, double& c) {
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
+  constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi
+  const double k = std::nearbyint(x * kTwoOverPi);
+  const double r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
+  const double z = r * r;
+  const double sr = r + r * z * (-1.66666666666666324348e-01 +
+                                 z * (8.33333333332248946124e-03 +
+                                      z * (-1.98412698298579493134e-04 +
+                                           z * (2.75573137070700676789e-06 +
+                                                z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const double cr = 1.0 - 0.5 * z +
+                    z * z * (4.16666666666666019037e-02 +
+                             z * (-1.38888888888741095749e-03 +
+                                  z * (2.48015872894767294178e-05 +
+                                       z * (-2.75573143513906633035e-07 +
+                                            z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  switch (static_cast<int>(k) & 3) {
+    case 0: s = sr; c = cr; break;
+    case 1: s = cr; c = -sr; break;
+    case 2: s = -sr; c = -cr; break;
+    default: s = -cr; c = sr; break;
+  }
+}
+
+}  // namespace drft::detail

@@ -1,0 +1,128 @@
+#include "small_dense_solver.hpp"
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace drft::detail {
+namespace {
+
+struct Content {
+  int n = 0;
+  std::vector<double> lu;  // column-major factors (unit lower L below the diagonal, U on and above)
+  std::vector<int> pivot;  // row exchanged with row k at step k
+  sunindextype last_flag = 0;
+};
+
+Content& content(SUNLinearSolver s) { return *static_cast<Content*>(s->content); }
+
+// Factor the column-major n x n matrix a in place; 0, or k + 1 when pivot k is zero.
+template <int N>
+int factor(int n_runtime, double* a, int* pivot) {
+  const int n = N > 0 ? N : n_runtime;
+  for (int k = 0; k < n; ++k) {
+    double* col_k = a + k * n;
+    int l = k;
+    for (int i = k + 1; i < n; ++i) {
+      if (std::fabs(col_k[i]) > std::fabs(col_k[l])) l = i;
+    }
+    pivot[k] = l;
+    if (col_k[l] == 0.0) return k + 1;
+    if (l != k) {
+      for (int j = 0; j < n; ++j) std::swap(a[l + j * n], a[k + j * n]);
+    }
+    const double mult = 1.0 / col_k[k];
+    for (int i = k + 1; i < n; ++i) col_k[i] *= mult;
+    for (int j = k + 1; j < n; ++j) {
+      double* col_j = a + j * n;
+      const double a_kj = col_j[k];
+      if (a_kj == 0.0) continue;
+      for (int i = k + 1; i < n; ++i) col_j[i] -= a_kj * col_k[i];
+    }
+  }
+  return 0;
+}
+
+// Solve with the factors: b is overwritten by the solution.
+template <int N>
+void substitute(int n_runtime, const double* a, const int* pivot, double* b) {
+  const int n = N > 0 ? N : n_runtime;
+  for (int k = 0; k < n; ++k) {
+    if (pivot[k] != k) std::swap(b[k], b[pivot[k]]);
+  }
+  for (int k = 0; k < n - 1; ++k) {
+    const double* col_k = a + k * n;
+    for (int i = k + 1; i < n; ++i) b[i] -= col_k[i] * b[k];
+  }
+  for (int k = n - 1; k > 0; --k) {
+    const double* col_k = a + k * n;
+    b[k] /= col_k[k];
+    for (int i = 0; i < k; ++i) b[i] -= col_k[i] * b[k];
+  }
+  b[0] /= a[0];
+}
+
+SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID get_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int initialize(SUNLinearSolver s) {
+  content(s).last_flag = 0;
+  return 0;
+}
+
+int setup(SUNLinearSolver s, SUNMatrix m) {
+  Content& c = content(s);
+  const double* src = SUNDenseMatrix_Data(m);
+  for (int i = 0; i < c.n * c.n; ++i) c.lu[static_cast<std::size_t>(i)] = src[i];
+  const int flag = c.n == 6 ? factor<6>(6, c.lu.data(), c.pivot.data()) : factor<0>(c.n, c.lu.data(), c.pivot.data());
+  c.last_flag = flag;
+  return flag == 0 ? 0 : SUNLS_LUFACT_FAIL;
+}
+
+int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+  Content& c = content(s);
+  double* xd = N_VGetArrayPointer(x);
+  const double* bd = N_VGetArrayPointer(b);
+  for (int i = 0; i < c.n; ++i) xd[i] = bd[i];
+  if (c.n == 6) {
+    substitute<6>(6, c.lu.data(), c.pivot.data(), xd);
+  } else {
+    substitute<0>(c.n, c.lu.data(), c.pivot.data(), xd);
+  }
+  c.last_flag = 0;
+  return 0;
+}
+
+sunindextype last_flag(SUNLinearSolver s) { return content(s).last_flag; }
+
+int free_solver(SUNLinearSolver s) {
+  if (s == nullptr) return 0;
+  delete static_cast<Content*>(s->content);
+  s->content = nullptr;
+  SUNLinSolFreeEmpty(s);
+  return 0;
+}
+
+}  // namespace
+
+SUNLinearSolver make_small_dense_solver(int n, SUNContext ctx) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  if (s == nullptr) return nullptr;
+  auto* c = new Content;
+  c->n = n;
+  c->lu.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0.0);
+  c->pivot.assign(static_cast<std::size_t>(n), 0);
+  s->content = c;
+  s->ops->gettype = get_type;
+  s->ops->getid = get_id;
+  s->ops->initialize = initialize;
+  s->ops->setup = setup;
+  s->ops->solve = solve;
+  s->ops->lastflag = last_flag;
+  s->ops->free = free_solver;
+  return s;
+}
+
+}  // namespace drft::detail

@@ -1,0 +1,15 @@
+// Private: a direct linear solver for CVODE's Newton systems of a small dense matrix
+// (cvode_integrator.cpp). LU with partial pivoting, the same algorithm as SUNDIALS' dense solver
+// (row of the largest pivot, column-oriented elimination), written for a fixed size so that the
+// 6 x 6 systems of the impact ODE cost a few hundred instructions instead of the generic
+// routine's dispatch.
+#pragma once
+
+#include <sundials/sundials_linearsolver.h>
+
+namespace drft::detail {
+
+// A solver for n x n dense matrices (SUNDenseMatrix); free it with SUNLinSolFree.
+SUNLinearSolver make_small_dense_solver(int n, SUNContext ctx);
+
+}  // namespace drft::detail
