@@ -226,7 +226,8 @@ void DrftForceModel::Kernel<T>::integrate_arc(const State& s, const Arc<T>& part
   using std::sin;
   const T mid = 0.5 * (part.lo + part.hi), hw = 0.5 * (part.hi - part.lo);
   const GaussRule& rule = m.rules_[static_cast<std::size_t>(order(part, features, transition))];
-  const T cm = cos(mid), sm = sin(mid);
+  T cm, sm;
+  sincos_of(mid, sm, cm);  // |mid| < 3 pi
   if (rule.w_centre > 0) add_node(s, cm, sm, hw * rule.w_centre, leading, r);
   for (std::size_t i = 0; i < rule.x.size(); ++i) {
     // psi = mid +- hw x_i by angle addition: one sincos per symmetric pair.

@@ -30,7 +30,7 @@ struct CvodeTuning {
   long jac_eval_frequency = 51;    // steps between Jacobian evaluations (msbj)
   double dgmax_lsetup = 0.3;       // relative change of gamma that forces a setup
   int max_nonlin_iters = 3;        // Newton iterations per step attempt
-  double nonlin_conv_coef = 0.1;   // Newton convergence test coefficient
+  double nonlin_conv_coef = 0.3;   // Newton convergence test coefficient (CVODE: 0.1; benchmarks.md)
   bool stability_limit_detection = false;  // BDF stability limit detection (orders >= 3)
   double eta_fixed_min = 0.0, eta_fixed_max = 1.5;  // keep the step when the ratio is in this range
   double eta_max = 10.0;           // largest step growth in general steps
