@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "drft/common/units.hpp"
@@ -70,35 +71,51 @@ void store_state(Bed& bed, const Simulation& sim) {
 }
 
 SettleReport settle_bed(Bed& bed, const ContactLaw& law, const SettleSpec& settle, double dt_s,
-                        const ProgressFn& progress) {
+                        const ProgressFn& progress, const SettleStages& stages) {
   SettleReport rep;
   rep.dt_s = dt_s;
-  Simulation sim = make_simulation(bed, law, dt_s);
-  const Particles& p = sim.grains();
-  const double d_mean = 2.0 * p.mean_radius();
+  std::optional<Simulation> sim;
+  sim.emplace(make_simulation(bed, law, dt_s));
+  const double d_mean = 2.0 * sim->grains().mean_radius();
   const double g = bed.gravity_mps2;
-  const double ke_ref = mean_mass(p) * g * d_mean;
+  const double ke_ref = mean_mass(sim->grains()) * g * d_mean;
   double min_time = settle.min_time_s;
   if (min_time <= 0.0) {
     double top = 0.0;
+    const Particles& p = sim->grains();
     for (std::size_t i = 0; i < p.size(); ++i) top = std::min(top, p.z_m[i] - bed.walls.floor_z_m);
     min_time = std::sqrt(2.0 * std::fabs(top) / g) + 10.0 * std::sqrt(d_mean / g);
   }
   const auto check_steps = static_cast<std::int64_t>(
       settle.check_every_s > 0.0 ? std::max(1.0, settle.check_every_s / dt_s) : 200.0);
-  while (sim.time_s() < settle.max_time_s) {
-    sim.run_steps(check_steps);
+  double t0 = stages.resumed_time_s;       // time run by earlier stages [s]
+  std::int64_t steps0 = stages.resumed_steps;
+  const auto now = [&] { return t0 + sim->time_s(); };
+  while (now() < settle.max_time_s) {
+    sim->run_steps(check_steps);
+    const Particles& p = sim->grains();
     rep.ke_per_grain_over_mgd = p.kinetic_energy_j() / static_cast<double>(p.size()) / ke_ref;
-    if (progress) progress(sim.time_s(), settle.max_time_s);
-    if (sim.time_s() >= min_time && rep.ke_per_grain_over_mgd < settle.ke_fraction) {
+    if (progress) progress(now(), settle.max_time_s);
+    if (now() >= min_time && rep.ke_per_grain_over_mgd < settle.ke_fraction) {
       rep.converged = true;
       break;
     }
+    if (stages.stage_s > 0.0 && sim->time_s() >= stages.stage_s) {  // end of a stage
+      store_state(bed, *sim);
+      rep.time_s = now();
+      rep.steps = steps0 + sim->steps();
+      rep.max_overlap_over_diameter = sim->max_overlap_m() / d_mean;
+      if (stages.on_stage) stages.on_stage(bed, rep);
+      t0 = rep.time_s;
+      steps0 = rep.steps;
+      sim.reset();
+      sim.emplace(make_simulation(bed, law, dt_s));
+    }
   }
-  rep.time_s = sim.time_s();
-  rep.steps = sim.steps();
-  rep.max_overlap_over_diameter = sim.max_overlap_m() / d_mean;
-  store_state(bed, sim);
+  rep.time_s = now();
+  rep.steps = steps0 + sim->steps();
+  rep.max_overlap_over_diameter = sim->max_overlap_m() / d_mean;
+  store_state(bed, *sim);
   return rep;
 }
 
@@ -125,14 +142,14 @@ Bed build_bed(const DepositSpec& spec, const ContactLaw& law, SettleReport* repo
 }
 
 SettleReport regravitate_bed(Bed& bed, const ContactLaw& law, double g_new, const SettleSpec& relax,
-                             double dt_s, const ProgressFn& progress) {
+                             double dt_s, const ProgressFn& progress, const SettleStages& stages) {
   bed.gravity_mps2 = g_new;
   SettleSpec s = relax;
   if (s.min_time_s <= 0.0) {
     // Elastic relaxation of the overlaps takes a few hundred contact times.
     s.min_time_s = 300.0 * dt_s * 30.0;
   }
-  SettleReport rep = settle_bed(bed, law, s, dt_s, progress);
+  SettleReport rep = settle_bed(bed, law, s, dt_s, progress, stages);
   normalise_surface(bed);
   bed.info["regravitate"] = {{"gravity_mps2", g_new}, {"time_s", rep.time_s}, {"steps", rep.steps},
                              {"converged", rep.converged},

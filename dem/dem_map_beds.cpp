@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 #include "drft/campaign/map_checkpoint.hpp"
 #include "drft/common/atomic_file.hpp"
@@ -41,6 +43,50 @@ void store(const Bed& bed, const std::string& bed_file, const std::string& finge
   save_bed(bed, bed_file);
   note["fingerprint"] = fingerprint;
   write_file_atomic(bed_file + ".json", note.dump(2) + "\n");
+}
+
+// A re-gravitation relax is stored every kRelaxStageS of simulated time in FILE.stage, so that a
+// killed run resumes it (bit-identically: settle_bed's stages). Relaxes shorter than one stage (Earth
+// to Moon takes about 3 s) never stage. [s]
+constexpr double kRelaxStageS = 20.0;
+
+// The stored stage of a relax with this fingerprint: the bed and where it was, or nothing.
+std::optional<std::pair<Bed, SettleStages>> stored_stage(const std::string& stage_file, const std::string& fingerprint) {
+  if (!std::filesystem::exists(stage_file)) return std::nullopt;
+  try {
+    Bed bed = load_bed(stage_file);
+    const nlohmann::json st = bed.info.value("relax_stage", nlohmann::json::object());
+    if (st.value("fingerprint", "") != fingerprint) return std::nullopt;
+    SettleStages stages;
+    stages.resumed_time_s = st.at("time_s").get<double>();
+    stages.resumed_steps = st.at("steps").get<std::int64_t>();
+    bed.info.erase("relax_stage");
+    return std::make_pair(std::move(bed), stages);
+  } catch (const std::exception&) {
+    return std::nullopt;  // unreadable stage: relax from the start
+  }
+}
+
+// Relax `bed` to gravity gv, in stages stored in stage_file, resuming a stored stage.
+SettleReport staged_relax(Bed& bed, const ContactLaw& law, double gv, const DemMapSpec& spec,
+                          const std::string& stage_file, const std::string& fingerprint, const ProgressFn& progress) {
+  SettleStages stages;
+  if (auto st = stored_stage(stage_file, fingerprint)) {
+    bed = std::move(st->first);
+    stages = st->second;
+  }
+  stages.stage_s = kRelaxStageS;
+  stages.on_stage = [&](const Bed& b, const SettleReport& rep) {
+    Bed copy = b;
+    copy.info["relax_stage"] = {{"fingerprint", fingerprint}, {"time_s", rep.time_s}, {"steps", rep.steps},
+                                {"ke_per_grain_over_mgd", rep.ke_per_grain_over_mgd}};
+    save_bed(copy, stage_file);
+  };
+  const TimeStepChoice ts = choose_time_step(law, bed.grains, 0.1, 0.0);
+  const SettleReport rep = regravitate_bed(bed, law, gv, spec.relax, ts.dt_s, progress, stages);
+  std::error_code ec;
+  std::filesystem::remove(stage_file, ec);
+  return rep;
 }
 
 struct Base {
@@ -117,8 +163,7 @@ GravityBeds prepare_gravity_beds(const DemMapSpec& spec, const std::string& dir,
         info["regravitated"] = {{"cached", file}, {"relax", note.value("relax", nlohmann::json())}};
       } else {
         Bed bed = base.bed;
-        const TimeStepChoice ts = choose_time_step(law, bed.grains, 0.1, 0.0);
-        const SettleReport rep = regravitate_bed(bed, law, gv, spec.relax, ts.dt_s, [&](double done, double total) {
+        const SettleReport rep = staged_relax(bed, law, gv, spec, file + ".stage", fp, [&](double done, double total) {
           if (progress) progress("relax", done, total);
         });
         if (!rep.converged) {

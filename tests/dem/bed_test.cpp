@@ -170,5 +170,58 @@ TEST(Regravitate, MoonBedKeepsPacking) {
   EXPECT_LT(phi_moon, phi_earth + 1e-3);  // depressurised: overlaps shrink, never compacts
 }
 
+// A relax in stages, killed after its first stage and resumed from the stored stage file, ends
+// bit-identical to the same staged relax run straight through; a relax shorter than one stage is
+// the unstaged relax bit for bit.
+TEST(Regravitate, StagedRelaxResumedFromAStoredStageIsBitIdentical) {
+  SettleSpec relax;
+  relax.ke_fraction = 1e-12;  // never met: the run goes to max_time_s
+  relax.max_time_s = 0.03;
+  relax.min_time_s = 0.01;
+  const double g_bennu = 6.27e-5, dt = 1e-5;
+  const std::string stage_file = (std::filesystem::temp_directory_path() / "drft_relax_stage_test.bed").string();
+  int stages_seen = 0;
+  SettleStages staged;
+  staged.stage_s = 0.01;
+  staged.on_stage = [&](const Bed& b, const SettleReport& rep) {
+    if (stages_seen++ == 0) {
+      Bed copy = b;
+      copy.info["stage_time_s"] = rep.time_s;
+      copy.info["stage_steps"] = rep.steps;
+      save_bed(copy, stage_file);
+    }
+  };
+  Bed straight = settled_500();
+  const SettleReport rep_straight = regravitate_bed(straight, bed_law(), g_bennu, relax, dt, nullptr, staged);
+  EXPECT_EQ(stages_seen, 2);  // stage ends near 0.01 s and 0.02 s; the run ends at 0.03 s
+
+  Bed resumed = load_bed(stage_file);
+  SettleStages from_stage;
+  from_stage.stage_s = 0.01;
+  from_stage.resumed_time_s = resumed.info.at("stage_time_s").get<double>();
+  from_stage.resumed_steps = resumed.info.at("stage_steps").get<std::int64_t>();
+  EXPECT_GT(from_stage.resumed_steps, 0);
+  const SettleReport rep_resumed = regravitate_bed(resumed, bed_law(), g_bennu, relax, dt, nullptr, from_stage);
+  EXPECT_EQ(rep_resumed.steps, rep_straight.steps);
+  EXPECT_EQ(rep_resumed.time_s, rep_straight.time_s);
+  EXPECT_EQ(rep_resumed.ke_per_grain_over_mgd, rep_straight.ke_per_grain_over_mgd);
+  ASSERT_EQ(resumed.grains.size(), straight.grains.size());
+  for (std::size_t i = 0; i < straight.grains.size(); ++i) {
+    ASSERT_EQ(resumed.grains.x_m[i], straight.grains.x_m[i]) << "grain " << i;
+    ASSERT_EQ(resumed.grains.z_m[i], straight.grains.z_m[i]) << "grain " << i;
+    ASSERT_EQ(resumed.grains.vx_mps[i], straight.grains.vx_mps[i]) << "grain " << i;
+    ASSERT_EQ(resumed.grains.omega_radps[i], straight.grains.omega_radps[i]) << "grain " << i;
+  }
+  std::filesystem::remove(stage_file);
+
+  Bed unstaged = settled_500(), long_stage = settled_500();
+  SettleStages one_stage;
+  one_stage.stage_s = 1.0;  // longer than the run
+  one_stage.on_stage = [&](const Bed&, const SettleReport&) { ADD_FAILURE() << "no stage end expected"; };
+  regravitate_bed(unstaged, bed_law(), g_bennu, relax, dt);
+  regravitate_bed(long_stage, bed_law(), g_bennu, relax, dt, nullptr, one_stage);
+  for (std::size_t i = 0; i < unstaged.grains.size(); ++i) ASSERT_EQ(long_stage.grains.z_m[i], unstaged.grains.z_m[i]);
+}
+
 }  // namespace
 }  // namespace drft::dem

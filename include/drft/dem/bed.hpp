@@ -73,12 +73,23 @@ struct SettleReport {
 // Progress callback: (simulated time, stop-time bound).
 using ProgressFn = std::function<void(double, double)>;
 
+// A long settle or relax run in resumable stages. Every `stage_s` of simulated time the state goes
+// through a Bed (exactly as a resumed run reads it back: grains, contacts), `on_stage` may store it,
+// and the next stage starts from it; so a run resumed from a stored stage is bit-identical to one
+// that was never interrupted. Runs shorter than one stage are unchanged by staging.
+struct SettleStages {
+  double stage_s = 0.0;  // simulated time per stage [s]; <= 0: one stage
+  std::function<void(const Bed&, const SettleReport&)> on_stage;  // state and report at a stage end
+  double resumed_time_s = 0.0;     // simulated time already run by the stored stage resumed from [s]
+  std::int64_t resumed_steps = 0;  // steps already run by it
+};
+
 // Initial loose deposit: a jittered lattice of grains above the floor, at rest.
 Bed deposit_grains(const DepositSpec& spec);
 
 // Run a bed to rest at its gravity (spec.settle rule); updates grains and contacts.
 SettleReport settle_bed(Bed& bed, const ContactLaw& law, const SettleSpec& settle, double dt_s,
-                        const ProgressFn& progress = nullptr);
+                        const ProgressFn& progress = nullptr, const SettleStages& stages = {});
 
 // deposit_grains + settle_bed + measure/normalise surface + spatial sort.
 Bed build_bed(const DepositSpec& spec, const ContactLaw& law, SettleReport* report = nullptr,
@@ -86,7 +97,8 @@ Bed build_bed(const DepositSpec& spec, const ContactLaw& law, SettleReport* repo
 
 // Switch gravity and relax (the paper's "depressurised" bed); keeps the packing.
 SettleReport regravitate_bed(Bed& bed, const ContactLaw& law, double new_gravity_mps2,
-                             const SettleSpec& relax, double dt_s, const ProgressFn& progress = nullptr);
+                             const SettleSpec& relax, double dt_s, const ProgressFn& progress = nullptr,
+                             const SettleStages& stages = {});
 
 // Free surface: mean over bins (width 2 d_mean, away from the side walls) of the
 // top (z - r) of the highest grain whose centre lies in the bin.
