@@ -36,7 +36,9 @@ std::string gravity_name(const DemMapSpec& spec, std::size_t g) {
   return buf;
 }
 
-ImpactSpec case_impact(const DemMapSpec& spec, const Bed& bed, const MapCase& c) {
+}  // namespace
+
+ImpactSpec dem_case_impact(const DemMapSpec& spec, const Bed& bed, const MapCase& c) {
   ImpactSpec s = spec.impact;
   s.launch.froude = c.froude;
   s.launch.speed_mps.reset();
@@ -45,7 +47,7 @@ ImpactSpec case_impact(const DemMapSpec& spec, const Bed& bed, const MapCase& c)
   return s;
 }
 
-MapRow row_from_dem_result(const ImpactResult& r) {
+MapRow dem_map_row(const ImpactResult& r) {
   const double R = r.radius_m, ts = time_scale(r.gravity_mps2, R), vs = velocity_scale(r.gravity_mps2, R);
   MapRow row;
   row.outcome = r.outcome;
@@ -64,6 +66,8 @@ MapRow row_from_dem_result(const ImpactResult& r) {
   return row;
 }
 
+namespace {
+
 struct MapCaseRunner {
   DemMapSpec spec;
   GravityBeds beds;
@@ -72,7 +76,7 @@ struct MapCaseRunner {
 
   MapRow operator()(const MapCase& c) const {
     const Bed& bed = *beds.beds[c.gravity_index];
-    const ImpactSpec s = case_impact(spec, bed, c);
+    const ImpactSpec s = dem_case_impact(spec, bed, c);
     ImpactCallbacks cb;
     cb.progress = [](double, double) { throw_if_interrupted("DEM map case stopped"); };
     const ImpactResult r = run_impact(bed, law, s, cb);
@@ -87,7 +91,7 @@ struct MapCaseRunner {
                        {"angle_deg", c.angle_deg}, {"launch_x_m", *s.launch.x_m}};
     summary["metadata"] = run_metadata();
     write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
-    return row_from_dem_result(r);
+    return dem_map_row(r);
   }
 };
 

@@ -6,9 +6,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "drft/common/atomic_file.hpp"
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
+#include "drft/common/metadata.hpp"
 #include "drft/dem/dem_config.hpp"
+#include "drft/dem/dem_output.hpp"
 #include "drft/dem/lammps_deck.hpp"
 
 namespace drft::dem {
@@ -83,6 +86,18 @@ ClassifierGeometry geometry(const nlohmann::json& m) {
   if (!c.at("left_limit_m").is_null()) g.left_limit_m = c.at("left_limit_m").get<double>();
   if (!c.at("right_limit_m").is_null()) g.right_limit_m = c.at("right_limit_m").get<double>();
   return g;
+}
+
+nlohmann::json engine_json(const nlohmann::json& m, const LammpsRunCost& c) {
+  return {{"name", "lammps"},
+          {"release_conventions", m.at("lammps_release")},
+          {"version", c.version},
+          {"ranks", c.ranks},
+          {"steps_run", c.steps},
+          {"loop_seconds", c.loop_seconds},
+          {"pair_coeff", m.at("pair_coeff")},
+          {"wall_model", m.at("wall_model")},
+          {"not_mapped", m.at("not_mapped")}};
 }
 
 TrajectorySample sample(const ProjectileState& s) {
@@ -186,6 +201,27 @@ ImpactResult classify_lammps_states(const nlohmann::json& m, const std::vector<P
   r.steps = std::llround((r.trajectory.back().t_s + advance) / dt);
   r.integrated_grain_steps = static_cast<double>(r.steps) * m.at("grains").get<double>();  // LAMMPS moves every grain
   return r;
+}
+
+LammpsCaseResult classify_lammps_deck(const std::string& dir, const std::string& command) {
+  const nlohmann::json m = read_lammps_manifest(dir);
+  LammpsCaseResult c;
+  c.result = classify_lammps_states(m, read_lammps_projectile_dump(dir + "/projectile.dump", m));
+  const LammpsRunCost cost = read_lammps_log(dir + "/log.lammps");
+  c.result.wall_seconds = cost.loop_seconds;
+  c.result.cpu_seconds = cost.loop_seconds * std::max(1, cost.ranks);
+  c.summary = {{"command", command}};
+  c.summary.update(impact_result_json(c.result, m.at("grains").get<std::size_t>()));
+  c.summary["engine"] = engine_json(m, cost);
+  c.summary["config"] = m.at("config");
+  c.summary["metadata"] = run_metadata();
+  return c;
+}
+
+void write_lammps_case(const LammpsCaseResult& c, const std::string& out_dir) {
+  ensure_directory(out_dir);
+  write_trajectory_csv(out_dir + "/trajectory.csv", c.result);
+  write_file_atomic(out_dir + "/summary.json", c.summary.dump(2) + "\n");
 }
 
 }  // namespace drft::dem

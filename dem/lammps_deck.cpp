@@ -22,7 +22,7 @@ const N num = &lammps_number;
 void check_mappable(const ImpactJob& job, const Bed& bed) {
   if (job.impact.freeze.enabled) {
     throw ConfigError("freeze", "freeze: frozen grains have no LAMMPS equivalent (LAMMPS integrates every grain); "
-                                "remove the key to export this case");
+                                "export with --set freeze.enabled=false");
   }
   if (job.gravity_mps2 && *job.gravity_mps2 != bed.gravity_mps2) {
     throw ConfigError("gravity", "gravity = " + num(*job.gravity_mps2) + " m/s^2 differs from the bed's " +
@@ -33,7 +33,7 @@ void check_mappable(const ImpactJob& job, const Bed& bed) {
   if (!bed.walls.has_floor) throw ConfigError("bed", "bed: a bed without a floor cannot be exported");
 }
 
-LammpsBox box_for(const Bed& bed, const LaunchState& launch) {
+LammpsBox box_for_launch(const Bed& bed, const LaunchState& launch) {
   const double rmax = bed.grains.max_radius(), R = launch.disc.radius_m;
   double top = -launch.disc.z_m + R;
   for (std::size_t i = 0; i < bed.grains.size(); ++i) top = std::max(top, -bed.grains.z_m[i] + bed.grains.radius_m[i]);
@@ -54,6 +54,7 @@ std::int64_t steps_for(double time_s, double dt_s) {
 
 struct DeckInputs {
   const ImpactJob& job;
+  std::string data_file;  // as read_data names it
   const Bed& bed;
   const LaunchState& launch;
   TimeStepChoice ts;
@@ -70,7 +71,7 @@ void script_header(std::ostream& o, const DeckInputs& d) {
     << "# Masses follow the bed's mass convention (" << to_string(bed.mass_model)
     << "): each atom's density is m / (4/3 pi r^3).\n"
     << "units si\ndimension 2\nboundary f fm p\natom_style sphere\natom_modify map array\n"
-    << "comm_modify vel yes\nnewton off\nread_data bed.data\n"
+    << "comm_modify vel yes\nnewton off\nread_data " << d.data_file << "\n"
     << "timestep " << num(d.ts.dt_s) << "\n"
     << "neighbor " << num(0.3 * bed.grains.mean_radius()) << " multi\n"
     << "neigh_modify delay 0 every 1 check yes\n";
@@ -202,8 +203,9 @@ nlohmann::json export_impact_deck(const ImpactJob& job, const Bed& bed, const La
       job.output.frame_every_s > 0.0 && job.output.frames != FrameFormat::None
           ? std::max<std::int64_t>(1, std::llround(job.output.frame_every_s / ts.dt_s))
           : 0;
-  const DeckInputs d{job, bed, launch, ts, box_for(bed, launch), steps_for(duration + launch.advance_s, ts.dt_s),
-                     frames, options.release};
+  const std::string data_file = options.data_file.empty() ? "bed.data" : options.data_file;
+  const DeckInputs d{job, data_file, bed, launch, ts, box_for_launch(bed, launch),
+                     steps_for(duration + launch.advance_s, ts.dt_s), frames, options.release};
   std::ostringstream script;
   script_header(script, d);
   script_forces(script, d);
@@ -213,13 +215,20 @@ nlohmann::json export_impact_deck(const ImpactJob& job, const Bed& bed, const La
   if (frames > 0) fs::create_directories(fs::path(dir) / "frames");
   nlohmann::json m = manifest(d, law);
   m["duration_s"] = duration;
-  write_lammps_data(dir + "/bed.data", bed, d.box);
+  m["data_file"] = data_file;
+  if (options.data_file.empty()) write_lammps_data(dir + "/bed.data", bed, d.box);
   write_file_atomic(dir + "/in.lammps", script.str());
   write_file_atomic(dir + "/lammps_export.json", m.dump(2) + "\n");
   write_file_atomic(dir + "/run_all.sh", lammps_run_all_script());
   fs::permissions(dir + "/run_all.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
   return m;
+}
+
+LammpsBox lammps_box(const Bed& bed, const ImpactSpec& impact) { return box_for_launch(bed, launch_state(bed, impact)); }
+
+LammpsBox box_union(const LammpsBox& a, const LammpsBox& b) {
+  return {std::min(a.xlo, b.xlo), std::max(a.xhi, b.xhi), std::min(a.ylo, b.ylo), std::max(a.yhi, b.yhi)};
 }
 
 std::string lammps_run_all_script() {
@@ -237,7 +246,8 @@ if [ "$np" -gt "$(nproc)" ]; then mpi+=(--oversubscribe); fi
 find "$here" -name in.lammps -print0 | sort -z | while IFS= read -r -d '' deck; do
   dir="$(dirname "$deck")"
   echo "run_all: $dir ($np ranks)"
-  (cd "$dir" && "${mpi[@]}" "$lmp" -in in.lammps -log log.lammps -screen none)
+  # stdin from /dev/null: mpirun would otherwise read the rest of the deck list
+  (cd "$dir" && "${mpi[@]}" "$lmp" -in in.lammps -log log.lammps -screen none < /dev/null)
 done
 )SH";
 }

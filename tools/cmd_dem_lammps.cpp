@@ -15,6 +15,7 @@
 #include "drft/dem/dem_output.hpp"
 #include "drft/dem/lammps_classify.hpp"
 #include "drft/dem/lammps_deck.hpp"
+#include "drft/dem/lammps_map.hpp"
 
 namespace drft::cli {
 
@@ -60,40 +61,18 @@ struct ClassifyOptions {
   bool quiet = false;
 };
 
-nlohmann::json engine_json(const nlohmann::json& m, const LammpsRunCost& c) {
-  return {{"name", "lammps"},
-          {"release_conventions", m.at("lammps_release")},
-          {"version", c.version},
-          {"ranks", c.ranks},
-          {"steps_run", c.steps},
-          {"loop_seconds", c.loop_seconds},
-          {"pair_coeff", m.at("pair_coeff")},
-          {"wall_model", m.at("wall_model")},
-          {"not_mapped", m.at("not_mapped")}};
-}
-
 int run_classify(const ClassifyOptions& o) {
-  const nlohmann::json m = read_lammps_manifest(o.dir);
-  const std::vector<ProjectileState> states = read_lammps_projectile_dump(o.dir + "/projectile.dump", m);
-  ImpactResult r = classify_lammps_states(m, states);
-  const LammpsRunCost cost = read_lammps_log(o.dir + "/log.lammps");
-  r.wall_seconds = cost.loop_seconds;
-  r.cpu_seconds = cost.loop_seconds * std::max(1, cost.ranks);
+  if (is_lammps_map_export(o.dir)) return classify_lammps_map(o.dir, o.out_dir, o.quiet);
+  const LammpsCaseResult c = classify_lammps_deck(o.dir, "dem classify-lammps");
+  const ImpactResult& r = c.result;
   const std::string out = o.out_dir.empty() ? o.dir : o.out_dir;
-  ensure_directory(out);
-  write_trajectory_csv(out + "/trajectory.csv", r);
-  const std::size_t grains = m.at("grains").get<std::size_t>();
-  nlohmann::json summary = {{"command", "dem classify-lammps"}};
-  summary.update(impact_result_json(r, grains));
-  summary["engine"] = engine_json(m, cost);
-  summary["config"] = m.at("config");
-  summary["metadata"] = run_metadata();
-  write_file_atomic(out + "/summary.json", summary.dump(2) + "\n");
+  write_lammps_case(c, out);
   if (!o.quiet) {
     const double R = r.radius_m;
+    const nlohmann::json& e = c.summary.at("engine");
     std::printf("%s (%s): Fr %.4g, %.4g deg (LAMMPS, %d ranks, %.3g s loop): max depth %.3f R, end t %.4g s\n",
-                to_string(r.outcome).c_str(), r.reason.c_str(), r.froude, rad_to_deg(r.angle_rad), cost.ranks,
-                cost.loop_seconds, r.max_depth_m / R, r.end_time_s);
+                to_string(r.outcome).c_str(), r.reason.c_str(), r.froude, rad_to_deg(r.angle_rad),
+                e.at("ranks").get<int>(), r.wall_seconds, r.max_depth_m / R, r.end_time_s);
     std::printf("  wrote %s/summary.json, %s/trajectory.csv\n", out.c_str(), out.c_str());
   }
   return kExitOk;

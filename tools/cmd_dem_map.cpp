@@ -17,6 +17,7 @@
 #include "drft/common/progress.hpp"
 #include "drft/common/units.hpp"
 #include "drft/dem/dem_map.hpp"
+#include "drft/dem/lammps_map.hpp"
 #include "drft/dem/work_bounds.hpp"
 #include "map_mpi.hpp"
 #include "map_page.hpp"
@@ -29,6 +30,9 @@ namespace {
 
 using namespace drft::dem;
 
+// What `dem map` does with the cases: run them, write them as LAMMPS decks, or judge LAMMPS runs.
+enum class DemMapMode { Simulate, ExportLammps, ClassifyLammps };
+
 struct DemMapOptions {
   JobOptions job;
   std::size_t threads = 0;
@@ -36,6 +40,10 @@ struct DemMapOptions {
   bool force = false;
   bool pictures = true;
   bool html = true;
+  DemMapMode mode = DemMapMode::Simulate;
+  std::string lammps_release = "2021";  // export: conventions of the LAMMPS that runs the decks
+  double lammps_duration_s = 0.0;       // export: simulated time per case [s]; <= 0: t_max_scaled sqrt(R/g)
+  std::string deck_root;                // classify: the export directory (its beds/ and cases/)
 };
 
 std::string out_path(const DemMapOptions& o, const std::string& name) {
@@ -179,11 +187,32 @@ struct Writers {
   std::vector<MapRow> rows;
 };
 
-int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
+int export_lammps_map(const DemMapOptions& o, const DemMapSpec& spec, const nlohmann::json& root,
+                      const std::string& config_dir, const GravityBeds& beds) {
+  LammpsExportOptions lo;
+  lo.release = parse_lammps_release(o.lammps_release);
+  lo.duration_s = o.lammps_duration_s;
+  const nlohmann::json m = export_map_decks(spec, root, config_dir, beds, lo, o.job.out_dir);
+  if (!o.job.quiet) {
+    std::printf("dem map --export-lammps: %llu decks (LAMMPS %s conventions), %zu shared data files\n",
+                m.at("decks").get<unsigned long long>(), o.lammps_release.c_str(), m.at("data_files").size());
+    std::printf("  pair_coeff * * %s\n", m.at("pair_coeff").get<std::string>().c_str());
+    for (const auto& n : m.at("not_mapped")) std::printf("  not mapped: %s\n", n.get<std::string>().c_str());
+    std::printf("  run: NP=2 %s/run_all.sh, then drft dem classify-lammps %s\n", o.job.out_dir.c_str(),
+                o.job.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+int run_dem_map_config(const DemMapOptions& o, const MpiSession& mpi, const nlohmann::json& root,
+                       const std::string& config_dir) {
   const bool writer = mpi.rank() == 0;
-  const nlohmann::json root = load_config(o.job);
-  const std::string config_dir = std::filesystem::path(o.job.config).parent_path().string();
   const DemMapSpec spec = read_dem_map_config(root, config_dir, o.force);
+  if (o.mode == DemMapMode::ExportLammps && spec.impact.freeze.enabled) {
+    throw ConfigError("freeze.enabled", "freeze.enabled: frozen grains have no LAMMPS equivalent (LAMMPS integrates "
+                                        "every grain); export with --set freeze.enabled=false");
+  }
+  if (o.mode == DemMapMode::ExportLammps) (void)parse_lammps_release(o.lammps_release);
   const MapGrid cases = dem_case_grid(spec);
   dry_run_point(o.job.dry_run, [&] { return std::to_string(cases.size()) + " DEM impact cases"; });
   const std::size_t threads = o.threads > 0 ? o.threads : default_thread_count();
@@ -193,6 +222,7 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
   }
   nlohmann::json fp_config = spec.resolved;
   fp_config["map"].erase("debug");
+  if (o.mode == DemMapMode::ClassifyLammps) fp_config["engine"] = "lammps";  // never mixed with drft's rows
   const std::string fingerprint = map_fingerprint(fp_config.dump());
   RowStore resumed;
   if (o.resume) resumed = read_all_checkpoints(o, fingerprint, cases.size());
@@ -209,9 +239,10 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
     bed_bar->update_quantity(done, total);
   };
   GravityBeds beds;
-  if (writer) beds = prepare_gravity_beds(spec, out_path(o, "beds"), warnings, bed_progress);
+  const std::string beds_dir = o.mode == DemMapMode::ClassifyLammps ? o.deck_root + "/beds" : out_path(o, "beds");
+  if (writer) beds = prepare_gravity_beds(spec, beds_dir, warnings, bed_progress);
   mpi.barrier();
-  if (!writer) beds = prepare_gravity_beds(spec, out_path(o, "beds"), warnings);
+  if (!writer) beds = prepare_gravity_beds(spec, beds_dir, warnings);
   if (bed_bar) bed_bar->finish();
   for (std::size_t g = 0; g < cases.n_gravity(); ++g) {
     for (std::size_t r = 0; r < cases.repeats(); ++r) {  // every launch point inside its bed (exit 2 otherwise)
@@ -225,6 +256,7 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
   if (writer && !o.job.quiet) {
     for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   }
+  if (o.mode == DemMapMode::ExportLammps) return writer ? export_lammps_map(o, spec, root, config_dir, beds) : kExitOk;
 
   Writers out;
   out.rows.resize(static_cast<std::size_t>(cases.size()));
@@ -258,7 +290,10 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
     local_finished = [&](const MapCase& c, const MapRow& r) { rank_checkpoint->append(c.cell, r); };
   }
   const std::string cases_dir = out_path(o, "cases");
-  const EvaluatorFactory factory = with_debug_hooks(dem_map_evaluator_factory(spec, beds, cases_dir), spec.debug);
+  const EvaluatorFactory factory =
+      with_debug_hooks(o.mode == DemMapMode::ClassifyLammps ? lammps_map_evaluator_factory(spec, o.deck_root, cases_dir)
+                                                            : dem_map_evaluator_factory(spec, beds, cases_dir),
+                       spec.debug);
   std::unique_ptr<CaseRunner> runner =
       make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads), mpi, local_finished);
   MapBuildOptions build;
@@ -284,7 +319,24 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
   return kExitOk;
 }
 
+int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
+  const nlohmann::json root = load_config(o.job);
+  return run_dem_map_config(o, mpi, root, std::filesystem::path(o.job.config).parent_path().string());
+}
+
 }  // namespace
+
+int classify_lammps_map(const std::string& dir, const std::string& out_dir, bool quiet) {
+  const nlohmann::json m = read_lammps_map_export(dir);
+  DemMapOptions o;
+  o.job.out_dir = out_dir.empty() ? dir : out_dir;
+  o.job.quiet = quiet;
+  o.force = true;
+  o.mode = DemMapMode::ClassifyLammps;
+  o.deck_root = dir;
+  const MpiSession mpi;
+  return run_dem_map_config(o, mpi, m.at("config"), m.at("config_dir").get<std::string>());
+}
 
 void add_dem_map_command(CLI::App& dem, int& exit_code) {
   auto opts = std::make_shared<DemMapOptions>();
@@ -304,6 +356,18 @@ void add_dem_map_command(CLI::App& dem, int& exit_code) {
   cmd->add_flag("--force", opts->force, "Allow maps of more than 1e7 cells");
   cmd->add_flag("!--no-pictures", opts->pictures, "Skip map.png, map.svg and collapse.png");
   cmd->add_flag("!--no-html", opts->html, "Skip the explorer page map.html");
+  auto* lmp = cmd->add_flag_callback(
+      "--export-lammps", [opts] { opts->mode = DemMapMode::ExportLammps; },
+      "Run no case: write every case as a LAMMPS deck under DIR (beds/, cases/, run_all.sh, lammps_map.json); "
+      "after the LAMMPS runs, `drft dem classify-lammps DIR` writes the map (needs freeze.enabled=false)");
+  cmd->add_option("--lammps-release", opts->lammps_release,
+                  "With --export-lammps: contact-law conventions of the LAMMPS that runs the decks: 2021 or 2026")
+      ->capture_default_str()
+      ->needs(lmp);
+  cmd->add_option("--duration-s", opts->lammps_duration_s,
+                  "With --export-lammps: simulated time per case after the nominal launch [s] (default: "
+                  "outcome.t_max_scaled sqrt(R/g))")
+      ->needs(lmp);
   cmd->callback([opts, &exit_code]() {
     const InterruptScope on_sigint;
     MpiSession mpi;

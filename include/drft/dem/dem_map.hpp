@@ -68,6 +68,12 @@ struct GravityBeds {
 GravityBeds prepare_gravity_beds(const DemMapSpec& spec, const std::string& beds_dir,
                                  std::vector<std::string>& warnings, const PhaseProgressFn& progress = nullptr);
 
+// The impact of one case: the spec's impact at the case's Fr, angle and position on `bed`.
+ImpactSpec dem_case_impact(const DemMapSpec& spec, const Bed& bed, const MapCase& c);
+
+// The map row of a judged impact (outcome, depth and end time in R and sqrt(R/g), exit for ricochets).
+MapRow dem_map_row(const ImpactResult& r);
+
 // Directory name of a case under DIR/cases/.
 std::string case_directory_name(const DemMapSpec& spec, const MapCase& c);
 

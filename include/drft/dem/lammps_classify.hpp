@@ -36,4 +36,16 @@ LammpsRunCost read_lammps_log(const std::string& path);  // zeros when absent
 // result is unresolved with reason "run_end" (the LAMMPS run was shorter than the outcome).
 ImpactResult classify_lammps_states(const nlohmann::json& manifest, const std::vector<ProjectileState>& states);
 
+// A run deck directory judged as drft would: the result (wall and CPU seconds from log.lammps) and the
+// summary.json of `dem impact` with `command` and an `engine` object (LAMMPS version, ranks, loop time,
+// pair_coeff, wall model, what was not mapped) and the export's config.
+struct LammpsCaseResult {
+  ImpactResult result;
+  nlohmann::json summary;
+};
+LammpsCaseResult classify_lammps_deck(const std::string& deck_dir, const std::string& command);
+
+// out_dir/summary.json and out_dir/trajectory.csv of a classified deck (out_dir created).
+void write_lammps_case(const LammpsCaseResult& c, const std::string& out_dir);
+
 }  // namespace drft::dem

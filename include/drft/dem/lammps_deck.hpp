@@ -27,12 +27,21 @@ inline constexpr const char* kLammpsExportFormat = "drft-lammps-export 2";
 struct LammpsExportOptions {
   LammpsRelease release = LammpsRelease::Stable2021;
   double duration_s = 0.0;   // simulated time after the nominal launch; <= 0: outcome.t_max_scaled sqrt(R/g)
+  // A data file shared by several decks (a map's decks of one gravity), as the deck's `read_data`
+  // names it (relative to the deck's directory); the deck then writes no bed.data of its own, and the
+  // shared file's box must contain this case's box (lammps_box). Empty: DIR/bed.data.
+  std::string data_file;
 };
 
-// Box of the data file: the walls plus a margin, open (shrink-wrapped) above.
+// Box of the data file: the walls plus a margin, open (shrink-wrapped) above. [m, LAMMPS frame]
 struct LammpsBox {
   double xlo, xhi, ylo, yhi;
 };
+
+// The box a deck of this impact needs: every grain and the projectile's start, with margins.
+LammpsBox lammps_box(const Bed& bed, const ImpactSpec& impact);
+// The smallest box holding both.
+LammpsBox box_union(const LammpsBox& a, const LammpsBox& b);
 
 // The data file of a bed (grains only); `box` must contain every grain.
 void write_lammps_data(const std::string& path, const Bed& bed, const LammpsBox& box);
