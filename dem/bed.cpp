@@ -141,8 +141,36 @@ Bed build_bed(const DepositSpec& spec, const ContactLaw& law, SettleReport* repo
   return bed;
 }
 
+bool needs_gravity_ramp(const Bed& bed, const ContactLaw& law, double g_new, double dt_s) {
+  if (!(g_new < bed.gravity_mps2)) return false;
+  const Simulation sim = make_simulation(bed, law, dt_s);
+  const double d_mean = 2.0 * bed.grains.mean_radius();
+  return bed.gravity_mps2 / g_new * (sim.max_overlap_m() / d_mean) > 1.0;
+}
+
+namespace {
+
+// Gravity from the bed's to g_new, geometrically over kDepressuriseSecondsPerEfold per e-fold. [s run]
+double ramp_gravity(Bed& bed, const ContactLaw& law, double g_new, double dt_s, const ProgressFn& progress) {
+  const double g_old = bed.gravity_mps2;
+  const double duration = kDepressuriseSecondsPerEfold * std::log(g_old / g_new);
+  const auto steps = static_cast<std::int64_t>(std::ceil(duration / dt_s));
+  Simulation sim = make_simulation(bed, law, dt_s);
+  for (std::int64_t k = 1; k <= steps; ++k) {
+    sim.set_gravity(g_old * std::pow(g_new / g_old, static_cast<double>(k) / static_cast<double>(steps)));
+    sim.step();
+    if (progress && k % 2000 == 0) progress(sim.time_s(), duration);
+  }
+  store_state(bed, sim);
+  return sim.time_s();
+}
+
+}  // namespace
+
 SettleReport regravitate_bed(Bed& bed, const ContactLaw& law, double g_new, const SettleSpec& relax,
                              double dt_s, const ProgressFn& progress, const SettleStages& stages) {
+  double ramp_s = 0.0;
+  if (needs_gravity_ramp(bed, law, g_new, dt_s)) ramp_s = ramp_gravity(bed, law, g_new, dt_s, progress);
   bed.gravity_mps2 = g_new;
   SettleSpec s = relax;
   if (s.min_time_s <= 0.0) {
@@ -154,6 +182,7 @@ SettleReport regravitate_bed(Bed& bed, const ContactLaw& law, double g_new, cons
   bed.info["regravitate"] = {{"gravity_mps2", g_new}, {"time_s", rep.time_s}, {"steps", rep.steps},
                              {"converged", rep.converged},
                              {"ke_per_grain_over_mgd", rep.ke_per_grain_over_mgd}};
+  if (ramp_s > 0.0) bed.info["regravitate"]["depressurise_ramp_s"] = ramp_s;
   return rep;
 }
 

@@ -155,8 +155,11 @@ GravityBeds prepare_gravity_beds(const DemMapSpec& spec, const std::string& dir,
       out.beds.push_back(shared_base);
     } else {
       const std::string file = dir + "/" + bed_name(spec, g) + ".bed";
+      // A ramped depressurisation is another procedure than the sudden switch: its own fingerprint
+      // (the sudden one keeps the fingerprint of the beds made before the ramp existed).
+      const bool ramp = needs_gravity_ramp(base.bed, law, gv, choose_time_step(law, base.bed.grains, 0.1, 0.0).dt_s);
       const std::string fp = map_fingerprint(base.fingerprint + law_json.dump() + to_json(spec.relax).dump() +
-                                             std::to_string(gv));
+                                             std::to_string(gv) + (ramp ? "+depressurise-ramp" : ""));
       nlohmann::json note;
       if (auto c = cached(file, fp, note)) {
         out.beds.push_back(std::make_shared<const Bed>(std::move(*c)));

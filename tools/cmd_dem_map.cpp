@@ -194,7 +194,7 @@ int export_lammps_map(const DemMapOptions& o, const DemMapSpec& spec, const nloh
   lo.duration_s = o.lammps_duration_s;
   const nlohmann::json m = export_map_decks(spec, root, config_dir, beds, lo, o.job.out_dir);
   if (!o.job.quiet) {
-    std::printf("dem map --export-lammps: %llu decks (LAMMPS %s conventions), %zu shared data files\n",
+    std::printf("dem map --export-lammps: %llu decks (LAMMPS %s conventions), data files shared per gravity: %zu\n",
                 m.at("decks").get<unsigned long long>(), o.lammps_release.c_str(), m.at("data_files").size());
     std::printf("  pair_coeff * * %s\n", m.at("pair_coeff").get<std::string>().c_str());
     for (const auto& n : m.at("not_mapped")) std::printf("  not mapped: %s\n", n.get<std::string>().c_str());

@@ -2,6 +2,8 @@
 // bed files round trip, imports, re-gravitation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -221,6 +223,65 @@ TEST(Regravitate, StagedRelaxResumedFromAStoredStageIsBitIdentical) {
   regravitate_bed(unstaged, bed_law(), g_bennu, relax, dt);
   regravitate_bed(long_stage, bed_law(), g_bennu, relax, dt, nullptr, one_stage);
   for (std::size_t i = 0; i < unstaged.grains.size(); ++i) ASSERT_EQ(long_stage.grains.z_m[i], unstaged.grains.z_m[i]);
+}
+
+// Largest rise of a grain relative to the bed's median shift, in mean grain diameters.
+double largest_relative_rise(const Bed& before, const Bed& after) {
+  std::vector<double> dz;
+  for (std::size_t i = 0; i < before.grains.size(); ++i) dz.push_back(after.grains.z_m[i] - before.grains.z_m[i]);
+  std::vector<double> sorted = dz;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  double rise = 0.0;  // z is depth: rising is a decrease
+  for (double v : dz) rise = std::max(rise, median - v);
+  return rise / (2.0 * before.grains.mean_radius());
+}
+
+// Lowering gravity 1.6e5 times at once releases the Earth overlaps' elastic energy: grains leave at
+// about sqrt(g delta) and, at Bennu gravity, rise without coming back (energy: rise ~ g/g_B x delta,
+// hundreds of diameters here). The quasi-static ramp keeps every grain in place (a small fraction of
+// a diameter) and the packing fraction, as the paper's depressurised bed does.
+TEST(Regravitate, BennuBedIsDepressurisedQuasiStaticallyInsteadOfThrownApart) {
+  const Bed& earth = settled_500();
+  const double g_bennu = 6.27e-5, dt = 1e-5;
+  EXPECT_TRUE(needs_gravity_ramp(earth, bed_law(), g_bennu, dt));
+  EXPECT_FALSE(needs_gravity_ramp(earth, bed_law(), 1.62, dt));   // Moon: a few hundredths of a grain
+  EXPECT_FALSE(needs_gravity_ramp(earth, bed_law(), 20.0, dt));   // compression: nothing flies
+
+  Bed sudden = earth;  // the switch at once, as before the ramp
+  sudden.gravity_mps2 = g_bennu;
+  SettleSpec quick;
+  quick.ke_fraction = 1e-12;
+  quick.min_time_s = 0.3;
+  quick.max_time_s = 0.3;
+  settle_bed(sudden, bed_law(), quick, dt);
+  const double thrown = largest_relative_rise(earth, sudden);
+
+  Bed ramped = earth;
+  SettleSpec relax;
+  relax.ke_fraction = 1e-12;
+  relax.min_time_s = 0.05;
+  relax.max_time_s = 0.05;
+  const SettleReport rep = regravitate_bed(ramped, bed_law(), g_bennu, relax, dt);
+  const double kept = largest_relative_rise(earth, ramped);
+  const double phi_earth = packing_fraction(earth, 3 * 2.4e-3), phi_bennu = packing_fraction(ramped, 3 * 2.4e-3);
+  std::printf("to Bennu gravity: sudden switch, largest rise %.3g d in 0.3 s; ramp of %.3g s + %.3g s relax: "
+              "largest rise %.3g d, phi %.4f -> %.4f, KE/(m g d) %.3g\n",
+              thrown, ramped.info["regravitate"]["depressurise_ramp_s"].get<double>(), rep.time_s, kept, phi_earth,
+              phi_bennu, rep.ke_per_grain_over_mgd);
+  // What the ramp may not prevent is the elastic rebound itself: a column of n grains, each contact
+  // compressed by at most delta_max under the Earth load, grows by at most n delta_max.
+  const Simulation probe = make_simulation(earth, bed_law(), dt);
+  const double d = 2.0 * earth.grains.mean_radius();
+  const double rebound = (earth.walls.floor_z_m / d) * (probe.max_overlap_m() / d);
+  std::printf("  elastic rebound bound: %.3g rows x %.3g d = %.3g d\n", earth.walls.floor_z_m / d,
+              probe.max_overlap_m() / d, rebound);
+  EXPECT_GT(thrown, 1.0);
+  EXPECT_LT(kept, rebound);
+  EXPECT_LT(kept, 0.5);
+  EXPECT_NEAR(phi_bennu, phi_earth, 0.005);
+  EXPECT_NEAR(ramped.info["regravitate"]["depressurise_ramp_s"].get<double>(),
+              kDepressuriseSecondsPerEfold * std::log(9.81 / g_bennu), dt);
 }
 
 }  // namespace

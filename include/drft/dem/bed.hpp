@@ -95,7 +95,16 @@ SettleReport settle_bed(Bed& bed, const ContactLaw& law, const SettleSpec& settl
 Bed build_bed(const DepositSpec& spec, const ContactLaw& law, SettleReport* report = nullptr,
               const ProgressFn& progress = nullptr);
 
-// Switch gravity and relax (the paper's "depressurised" bed); keeps the packing.
+// Lowering gravity at once releases the elastic energy of the old load: grains leave with speeds v
+// ~ sqrt(g_old delta) and rise about (g_old / g_new) delta. At the Moon (ratio 6, delta ~ 2 % of d)
+// that is a tenth of a grain; at Bennu (ratio 1.6e5) the paper bed flies metres high. So when
+// (g_old / g_new) x (largest overlap / d) > 1 the bed is depressurised quasi-statically: gravity falls
+// geometrically, kDepressuriseSecondsPerEfold per e-fold (many times the bed's elastic response time
+// at every load on it), before the relax rule; otherwise (and when gravity rises) it switches at once.
+inline constexpr double kDepressuriseSecondsPerEfold = 0.1;  // [s]
+bool needs_gravity_ramp(const Bed& bed, const ContactLaw& law, double new_gravity_mps2, double dt_s);
+
+// Switch gravity (ramped, see above) and relax (the paper's "depressurised" bed); keeps the packing.
 SettleReport regravitate_bed(Bed& bed, const ContactLaw& law, double new_gravity_mps2,
                              const SettleSpec& relax, double dt_s, const ProgressFn& progress = nullptr,
                              const SettleStages& stages = {});
