@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 
 struct PlotOptions {
   std::vector<std::string> dirs;
+  std::vector<std::string> labels;  // one per run directory; empty: from the runs
   std::string out;
   std::string title = "Trajectories in Froude-scaled space";
   bool quiet = false;
@@ -119,7 +120,14 @@ TrajectorySeries read_run(const std::string& dir) {
 int run_plot(const PlotOptions& o) {
   const PictureFormat format = format_of(o.out);
   std::vector<TrajectorySeries> series;
+  if (!o.labels.empty() && o.labels.size() != o.dirs.size()) {
+    throw ConfigError("--label", "--label: " + std::to_string(o.labels.size()) + " labels for " +
+                                     std::to_string(o.dirs.size()) + " run directories (give one per directory, or none)");
+  }
   for (const std::string& d : o.dirs) series.push_back(read_run(d));
+  std::vector<std::string> names;
+  for (const std::string& d : o.dirs) names.push_back(dir_name(d));
+  label_series(series, names, o.labels);
   std::vector<TrajectoryPanel> panels(2);
   panels[0] = {"path (x/R, z/R)", series, PanelKind::Path};
   panels[1] = {"depth against scaled time", series, PanelKind::DepthTime};
@@ -144,6 +152,9 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   cmd->add_option("RUN_DIR", opts->dirs, "Output directories of drft run or drft dem impact (trajectory.csv)")->required();
   cmd->add_option("-o,--out", opts->out, "Picture to write: FILE.png or FILE.svg")->required();
   cmd->add_option("--title", opts->title, "Heading of the picture");
+  cmd->add_option("--label", opts->labels,
+                  "Legend entry of each run, in the order of the directories (default: the gravity, with the "
+                  "directory name when two runs share a gravity); repeatable");
   cmd->add_flag("-q,--quiet", opts->quiet, "No summary line");
   cmd->callback([opts, &exit_code]() { exit_code = guarded([&] { return run_plot(*opts); }); });
 }

@@ -234,4 +234,18 @@ void write_trajectory_png(const std::string& path, const std::string& heading,
   write_trajectory_picture(path, PictureFormat::Png, heading, panels, columns);
 }
 
+void label_series(std::vector<TrajectorySeries>& series, const std::vector<std::string>& names,
+                  const std::vector<std::string>& labels) {
+  const std::vector<TrajectorySeries> given = series;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    if (!labels.empty()) {
+      series[k].label = labels[k];
+      continue;
+    }
+    const auto same = std::count_if(given.begin(), given.end(),
+                                    [&](const TrajectorySeries& t) { return t.label == given[k].label; });
+    if (same > 1) series[k].label = names[k] + ": " + given[k].label;
+  }
+}
+
 }  // namespace drft::cli

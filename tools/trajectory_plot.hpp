@@ -16,6 +16,11 @@ struct TrajectorySeries {
   dem::ScaledPath path;  // the centre path, z down
 };
 
+// Legends of overlaid runs: `labels` when given (one per series), else each series keeps its label
+// (the run's gravity) prefixed by its run's name (`names`) when another series has the same label.
+void label_series(std::vector<TrajectorySeries>& series, const std::vector<std::string>& names,
+                  const std::vector<std::string>& labels);
+
 // Path: x/R across, z/R down, equal aspect. DepthTime: t / sqrt(R/g) across, centre z/R down.
 enum class PanelKind { Path, DepthTime };
 

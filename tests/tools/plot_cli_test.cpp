@@ -122,5 +122,29 @@ TEST(PlotCli, BadInputsExitWithStatusTwoNamingThePath) {
   EXPECT_NE(help.out.find("drft plot out/earth out/moon out/bennu -o collapse.png"), std::string::npos) << help.out;
 }
 
+TEST(PlotLabels, RunsAtOneGravityAreToldApartByName) {
+  std::vector<cli::TrajectorySeries> s(3);
+  s[0].label = s[1].label = "earth (g 9.81 m/s^2)";
+  s[2].label = "moon (g 1.62 m/s^2)";
+  cli::label_series(s, {"drft", "lammps", "m"}, {});
+  EXPECT_EQ(s[0].label, "drft: earth (g 9.81 m/s^2)");
+  EXPECT_EQ(s[1].label, "lammps: earth (g 9.81 m/s^2)");
+  EXPECT_EQ(s[2].label, "moon (g 1.62 m/s^2)");  // alone at its gravity: unchanged
+  cli::label_series(s, {"drft", "lammps", "m"}, {"A", "B", "C"});
+  EXPECT_EQ(s[1].label, "B");
+}
+
+TEST(PlotCli, LabelsMustMatchTheRunDirectories) {
+  const std::string dir = test::scratch_dir("plot_labels");
+  ASSERT_EQ(run_drft("run " + example_config() + " -o " + dir + "/a -q", dir).code, 0);
+  ASSERT_EQ(run_drft("run " + example_config() + " -o " + dir + "/b -q --set launch.angle_deg=30", dir).code, 0);
+  const auto ok = run_drft("plot " + dir + "/a " + dir + "/b -o " + dir + "/ab.png --label one --label two", dir);
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  const auto bad = run_drft("plot " + dir + "/a " + dir + "/b -o " + dir + "/bad.png --label one", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--label: 1 labels for 2 run directories"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.png"));
+}
+
 }  // namespace
 }  // namespace drft
