@@ -145,6 +145,24 @@ void write_force_log_csv(const std::string& path, const IntrusionResult& r, doub
   write_file_atomic(path, s);
 }
 
+nlohmann::json intrusion_summary_json(const IntrusionResult& r, bool plate, double length_m, std::size_t grains,
+                                      const std::optional<std::pair<double, double>>& fit_depth_m,
+                                      const nlohmann::json& resolved) {
+  nlohmann::json j;
+  j["body"] = plate ? "plate" : "disc";
+  j["samples"] = r.samples.size();
+  j["time_step"] = {{"dt_s", r.dt_s}, {"collision_duration_s", r.collision_duration_s}};
+  j["stats"] = {{"steps", r.steps}, {"grains", grains}, {"wall_seconds", r.wall_seconds}};
+  if (fit_depth_m) {
+    const ForceSlope f = fit_force_slope(r, length_m, fit_depth_m->first, fit_depth_m->second);
+    j["fit"] = {{"dfx_per_length_ddepth_npm3", f.dfx_per_length_ddepth},
+                {"dfz_per_length_ddepth_npm3", f.dfz_per_length_ddepth},
+                {"samples", f.samples}};
+  }
+  j["config"] = resolved;
+  return j;
+}
+
 void FrameWriter::write(const Simulation& sim) {
   if (!dump && !vtk) return;
   if (written == 0) ensure_directory(dir);

@@ -88,18 +88,6 @@ ClassifierGeometry geometry(const nlohmann::json& m) {
   return g;
 }
 
-nlohmann::json engine_json(const nlohmann::json& m, const LammpsRunCost& c) {
-  return {{"name", "lammps"},
-          {"release_conventions", m.at("lammps_release")},
-          {"version", c.version},
-          {"ranks", c.ranks},
-          {"steps_run", c.steps},
-          {"loop_seconds", c.loop_seconds},
-          {"pair_coeff", m.at("pair_coeff")},
-          {"wall_model", m.at("wall_model")},
-          {"not_mapped", m.at("not_mapped")}};
-}
-
 TrajectorySample sample(const ProjectileState& s) {
   return {s.t_s, s.x_m, s.z_m, s.phi_rad, s.vx_mps, s.vz_mps, s.omega_radps, s.grain_contacts};
 }
@@ -203,6 +191,18 @@ ImpactResult classify_lammps_states(const nlohmann::json& m, const std::vector<P
   return r;
 }
 
+nlohmann::json lammps_engine_json(const nlohmann::json& m, const LammpsRunCost& c) {
+  return {{"name", "lammps"},
+          {"release_conventions", m.at("lammps_release")},
+          {"version", c.version},
+          {"ranks", c.ranks},
+          {"steps_run", c.steps},
+          {"loop_seconds", c.loop_seconds},
+          {"pair_coeff", m.at("pair_coeff")},
+          {"wall_model", m.at("wall_model")},
+          {"not_mapped", m.at("not_mapped")}};
+}
+
 LammpsCaseResult classify_lammps_deck(const std::string& dir, const std::string& command) {
   const nlohmann::json m = read_lammps_manifest(dir);
   LammpsCaseResult c;
@@ -212,7 +212,7 @@ LammpsCaseResult classify_lammps_deck(const std::string& dir, const std::string&
   c.result.cpu_seconds = cost.loop_seconds * std::max(1, cost.ranks);
   c.summary = {{"command", command}};
   c.summary.update(impact_result_json(c.result, m.at("grains").get<std::size_t>()));
-  c.summary["engine"] = engine_json(m, cost);
+  c.summary["engine"] = lammps_engine_json(m, cost);
   c.summary["config"] = m.at("config");
   c.summary["metadata"] = run_metadata();
   return c;

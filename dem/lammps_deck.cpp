@@ -65,28 +65,11 @@ struct DeckInputs {
 };
 
 void script_header(std::ostream& o, const DeckInputs& d) {
-  const Bed& bed = d.bed;
-  o << "# LAMMPS deck written by `drft dem export-lammps` (docs/dem.md, \"LAMMPS bridge\").\n"
-    << "# Contact law convention of LAMMPS " << to_string(d.release) << "; drft frame z (depth) = -y.\n"
-    << "# Masses follow the bed's mass convention (" << to_string(bed.mass_model)
-    << "): each atom's density is m / (4/3 pi r^3).\n"
-    << "units si\ndimension 2\nboundary f fm p\natom_style sphere\natom_modify map array\n"
-    << "comm_modify vel yes\nnewton off\nread_data " << d.data_file << "\n"
-    << "timestep " << num(d.ts.dt_s) << "\n"
-    << "neighbor " << num(0.3 * bed.grains.mean_radius()) << " multi\n"
-    << "neigh_modify delay 0 every 1 check yes\n";
+  write_lammps_script_header(o, d.bed, d.ts.dt_s, d.data_file, d.release, "dem export-lammps");
 }
 
 void script_forces(std::ostream& o, const DeckInputs& d) {
-  const ContactParams& p = d.job.contact;
-  const std::string wall = lammps_wall_model(p, d.release);
-  o << "pair_style granular\npair_coeff * * " << lammps_pair_model(p, d.release) << "\n"
-    << "fix floor all wall/gran granular " << wall << " yplane " << num(-d.bed.walls.floor_z_m) << " NULL\n";
-  if (d.bed.walls.has_sides) {
-    o << "fix sides all wall/gran granular " << wall << " xplane " << num(d.bed.walls.left_x_m) << " "
-      << num(d.bed.walls.right_x_m) << "\n";
-  }
-  o << "fix gravity all gravity " << num(d.bed.gravity_mps2) << " vector 0 -1 0\n";
+  write_lammps_script_forces(o, d.job.contact, d.bed, d.release, "all");
 }
 
 void script_projectile(std::ostream& o, const DeckInputs& d) {
@@ -219,10 +202,38 @@ nlohmann::json export_impact_deck(const ImpactJob& job, const Bed& bed, const La
   if (options.data_file.empty()) write_lammps_data(dir + "/bed.data", bed, d.box);
   write_file_atomic(dir + "/in.lammps", script.str());
   write_file_atomic(dir + "/lammps_export.json", m.dump(2) + "\n");
-  write_file_atomic(dir + "/run_all.sh", lammps_run_all_script());
-  fs::permissions(dir + "/run_all.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
-                  fs::perm_options::add);
+  make_run_all_executable(dir + "/run_all.sh");
   return m;
+}
+
+void write_lammps_script_header(std::ostream& o, const Bed& bed, double dt_s, const std::string& data_file,
+                                LammpsRelease release, const std::string& command) {
+  o << "# LAMMPS deck written by `drft " << command << "` (docs/dem.md, \"LAMMPS bridge\").\n"
+    << "# Contact law convention of LAMMPS " << to_string(release) << "; drft frame z (depth) = -y.\n"
+    << "# Masses follow the bed's mass convention (" << to_string(bed.mass_model)
+    << "): each atom's density is m / (4/3 pi r^3).\n"
+    << "units si\ndimension 2\nboundary f fm p\natom_style sphere\natom_modify map array\n"
+    << "comm_modify vel yes\nnewton off\nread_data " << data_file << "\n"
+    << "timestep " << num(dt_s) << "\n"
+    << "neighbor " << num(0.3 * bed.grains.mean_radius()) << " multi\n"
+    << "neigh_modify delay 0 every 1 check yes\n";
+}
+
+void write_lammps_script_forces(std::ostream& o, const ContactParams& p, const Bed& bed, LammpsRelease release,
+                                const std::string& gravity_group) {
+  const std::string wall = lammps_wall_model(p, release);
+  o << "pair_style granular\npair_coeff * * " << lammps_pair_model(p, release) << "\n"
+    << "fix floor all wall/gran granular " << wall << " yplane " << num(-bed.walls.floor_z_m) << " NULL\n";
+  if (bed.walls.has_sides) {
+    o << "fix sides all wall/gran granular " << wall << " xplane " << num(bed.walls.left_x_m) << " "
+      << num(bed.walls.right_x_m) << "\n";
+  }
+  o << "fix gravity " << gravity_group << " gravity " << num(bed.gravity_mps2) << " vector 0 -1 0\n";
+}
+
+void make_run_all_executable(const std::string& path) {
+  write_file_atomic(path, lammps_run_all_script());
+  fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
 }
 
 LammpsBox lammps_box(const Bed& bed, const ImpactSpec& impact) { return box_for_launch(bed, launch_state(bed, impact)); }

@@ -83,9 +83,7 @@ nlohmann::json export_map_decks(const DemMapSpec& spec, const nlohmann::json& co
                              {"pair_coeff", first.value("pair_coeff", "")},
                              {"not_mapped", first.value("not_mapped", nlohmann::json::array())}};
   write_file_atomic(root + "/lammps_map.json", manifest.dump(2) + "\n");
-  write_file_atomic(root + "/run_all.sh", lammps_run_all_script());
-  fs::permissions(root + "/run_all.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
-                  fs::perm_options::add);
+  make_run_all_executable(root + "/run_all.sh");
   return manifest;
 }
 

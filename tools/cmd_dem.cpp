@@ -254,17 +254,7 @@ int run_intrude(const JobOptions& opts) {
   warn(opts, r.dt_warning);
   const double length = job.plate ? job.plate_spec.length_m : 1.0;
   write_force_log_csv(opts.out_dir + "/force_log.csv", r, length);
-  summary["body"] = job.plate ? "plate" : "disc";
-  summary["samples"] = r.samples.size();
-  summary["time_step"] = {{"dt_s", r.dt_s}, {"collision_duration_s", r.collision_duration_s}};
-  summary["stats"] = {{"steps", r.steps}, {"grains", bed.grains.size()}, {"wall_seconds", r.wall_seconds}};
-  if (job.fit_depth_m) {
-    const ForceSlope f = fit_force_slope(r, length, job.fit_depth_m->first, job.fit_depth_m->second);
-    summary["fit"] = {{"dfx_per_length_ddepth_npm3", f.dfx_per_length_ddepth},
-                      {"dfz_per_length_ddepth_npm3", f.dfz_per_length_ddepth},
-                      {"samples", f.samples}};
-  }
-  summary["config"] = job.resolved;
+  summary.update(intrusion_summary_json(r, job.plate, length, bed.grains.size(), job.fit_depth_m, job.resolved));
   summary["metadata"] = run_metadata();
   write_file_atomic(opts.out_dir + "/summary.json", summary.dump(2) + "\n");
   if (!opts.quiet) {

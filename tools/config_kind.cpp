@@ -35,8 +35,9 @@ std::string wrong_command_hint(const std::string& config_file, const std::string
   const nlohmann::json root = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (!root.is_object()) return "";
   const Kind k = classify(root);
-  const std::string want = command == "dem export-lammps" ? "dem impact" : command;
-  if (*k.command == '\0' || want == k.command) return "";
+  if (*k.command == '\0' || command == k.command) return "";
+  const std::string kind = k.command;
+  if (command == "dem export-lammps" && (kind == "dem impact" || kind == "dem intrude")) return "";  // exports both
   return " (" + config_file + " looks like a `drft " + k.command + "` config: it has " + k.why +
          "; run it with drft " + k.command + ")";
 }

@@ -7,6 +7,8 @@
 //   BedImpact           a ~300-grain bed, Fr 4 at 45 deg: same outcome,
 //                       trajectories within a stated tolerance over the first contact.
 //   DataFileRoundTrip   the exported data file imported by drft's bed importer gives the same grains.
+//   DiscIntrusion       a disc driven down into the 300-grain bed: the window-averaged grain force on
+//                       it agrees with drft's over the first contact; plates and spin are refused.
 // DRFT_LAMMPS_KEEP=1 keeps the decks (and drft's trajectory.csv beside them) in the temporary directory.
 #include <unistd.h>
 
@@ -27,6 +29,8 @@
 #include "drft/dem/impact.hpp"
 #include "drft/dem/lammps_classify.hpp"
 #include "drft/dem/lammps_deck.hpp"
+#include "drft/dem/lammps_intrude.hpp"
+#include "drft/common/error.hpp"
 
 namespace drft::dem {
 namespace {
@@ -317,6 +321,70 @@ TEST(LammpsBridge, DataFileRoundTripsThroughTheBedImporter) {
     ASSERT_NEAR(b[i][2] - a[i][2], shift, 1e-15) << i;
     ASSERT_DOUBLE_EQ(a[i][3], b[i][3]) << i;
   }
+  fs::remove_all(dir);
+}
+
+IntrudeJob disc_intrusion_job() {
+  IntrudeJob job;
+  job.contact.youngs_modulus_pa = 1e7;
+  job.plate = false;
+  job.disc_spec.radius_m = 2 * 2.4e-3;
+  job.disc_spec.speed_mps = 0.04;
+  job.disc_spec.travel_m = 0.006;
+  job.disc_spec.sample_every_steps = 50;
+  return job;
+}
+
+TEST(LammpsBridge, DiscIntrusionForceAgreesWithDrftOverTheFirstContact) {
+  SKIP_WITHOUT_LAMMPS();
+  Bed bed = small_bed();
+  bed.contacts = {};  // the state LAMMPS starts from (a data file holds no springs)
+  const IntrudeJob job = disc_intrusion_job();
+  const IntrusionResult ours = run_disc_intrusion(bed, make_contact_law(job.contact), job.disc_spec);
+  const fs::path dir = work_dir("disc_intrusion");
+  const nlohmann::json m = export_intrude_deck(job, bed, LammpsExportOptions{}, dir.string());
+  run_lammps(dir, 1);
+  const IntrusionResult theirs = read_lammps_intrusion(dir.string(), m);
+  // Every full window of drft's has its LAMMPS twin: same time stamp and centre (the drive is exact).
+  ASSERT_EQ(theirs.samples.size(), ours.samples.size() - (ours.steps % 50 != 0 ? 1 : 0));
+  for (std::size_t k = 0; k < theirs.samples.size(); ++k) {
+    ASSERT_NEAR(theirs.samples[k].t_s, ours.samples[k].t_s, 1e-12) << k;
+    ASSERT_NEAR(theirs.samples[k].z_m, ours.samples[k].z_m, 1e-12) << k;
+  }
+  // Over the first contact (the first three windows with a force) the two forces are the same
+  // force: they part only as the grains' paths do (chaotic many-contact dynamics; from the same
+  // history-free bed the first windows agree to about 1e-4 of the force, 1e-2 is the bound).
+  std::size_t first = 0;
+  while (first < ours.samples.size() && ours.samples[first].contacts == 0.0) ++first;
+  ASSERT_LT(first + 3, theirs.samples.size());
+  for (std::size_t k = first; k < first + 3; ++k) {
+    const IntrusionSample &a = ours.samples[k], &b = theirs.samples[k];
+    const double scale = std::max(std::fabs(a.fz_npm), std::fabs(a.fx_npm));
+    std::printf("window %zu (depth %.4g m): fz drft %.6g LAMMPS %.6g, fx drft %.6g LAMMPS %.6g N/m, contacts %.3g %.3g\n",
+                k, a.depth_m, a.fz_npm, b.fz_npm, a.fx_npm, b.fx_npm, a.contacts, b.contacts);
+    EXPECT_LT(a.fz_npm, 0.0);  // pushed down, the grains push back up (z is depth)
+    EXPECT_NEAR(b.fz_npm, a.fz_npm, 1e-2 * scale) << k;
+    EXPECT_NEAR(b.fx_npm, a.fx_npm, 1e-2 * scale) << k;
+  }
+  if (std::getenv("DRFT_LAMMPS_KEEP") == nullptr) fs::remove_all(dir);
+}
+
+TEST(LammpsBridge, PlatesAndSpinningDiscsAreRefusedNamingTheKey) {
+  const Bed bed = load_bed(std::string(DRFT_SOURCE_DIR) + "/data/beds/dem_small.bed");
+  const fs::path dir = work_dir("refused");
+  IntrudeJob plate = disc_intrusion_job();
+  plate.plate = true;
+  IntrudeJob spin = disc_intrusion_job();
+  spin.disc_spec.spin_radps = 1.0;
+  for (const auto& [job, path] : {std::make_pair(plate, std::string("body")), std::make_pair(spin, std::string("disc.spin_radps"))}) {
+    try {
+      export_intrude_deck(job, bed, LammpsExportOptions{}, (dir / "x").string());
+      ADD_FAILURE() << path << " not refused";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.path(), path);
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir / "x" / "in.lammps"));
   fs::remove_all(dir);
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "dem/dem_cli_util.hpp"
 
@@ -67,6 +68,32 @@ TEST(LammpsCli, ClassifyWithoutAnExportExitsTwo) {
   const auto r = drft("dem classify-lammps " + d.string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("lammps_export.json"), std::string::npos) << r.err;
+  fs::remove_all(d);
+}
+
+TEST(LammpsCli, ADiscIntrusionExportsAndAPlateExitsTwoNamingBody) {
+  const fs::path d = out_dir("intrude");
+  const std::string disc = " --set body=disc --unset plate --set 'disc={\"radius_m\":0.004,\"travel_m\":0.002}'";
+  const auto ok = drft("dem export-lammps " + cfg("dem_intrude.json") + " -o " + (d / "disc").string() + " -q" + disc);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  const std::string script = read(d / "disc" / "in.lammps");
+  for (const char* s : {"fix gravity grains gravity", "fix drive intruder move linear ", "fix log intruder ave/time 1 200 200 ",
+                        "compute torque intruder property/atom tqz"}) {
+    EXPECT_NE(script.find(s), std::string::npos) << s << "\n" << script;
+  }
+  const auto m = nlohmann::json::parse(read(d / "disc" / "lammps_export.json"));
+  EXPECT_EQ(m["command"], "dem intrude");
+  const auto plate = drft("dem export-lammps " + cfg("dem_intrude.json") + " -o " + (d / "plate").string() + " -q");
+  EXPECT_EQ(plate.status, 2) << plate.err;
+  EXPECT_NE(plate.err.find("body: plate intrusions have no LAMMPS equivalent"), std::string::npos) << plate.err;
+  EXPECT_EQ(plate.err.find("run it with drft dem intrude"), std::string::npos) << plate.err;  // the command is right
+  EXPECT_FALSE(fs::exists(d / "plate" / "in.lammps"));
+  const auto dur = drft("dem export-lammps " + cfg("dem_intrude.json") + " -o " + (d / "dur").string() + " -q --duration-s 1" + disc);
+  EXPECT_EQ(dur.status, 2) << dur.err;
+  EXPECT_NE(dur.err.find("--duration-s"), std::string::npos) << dur.err;
+  const auto unrun = drft("dem classify-lammps " + (d / "disc").string());
+  EXPECT_EQ(unrun.status, 2) << unrun.err;
+  EXPECT_NE(unrun.err.find("intruder.txt"), std::string::npos) << unrun.err;
   fs::remove_all(d);
 }
 

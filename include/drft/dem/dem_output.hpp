@@ -6,7 +6,9 @@
 // Frame files carry grains (type 1) and disc bodies (type 2, id N+1...).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +36,12 @@ ScaledPath read_scaled_path(const std::string& trajectory_csv);
 
 // t_s,x_m,z_m,depth_m,fx_npm,fz_npm,torque_nmpm,fx_per_length_npm2,fz_per_length_npm2,contacts
 void write_force_log_csv(const std::string& path, const IntrusionResult& r, double length_m);
+// summary.json of `dem intrude` for a result: body, samples, time step, stats, the force-slope fit
+// over `fit_depth_m` when given, and the resolved config.
+nlohmann::json intrusion_summary_json(const IntrusionResult& r, bool plate, double length_m, std::size_t grains,
+                                      const std::optional<std::pair<double, double>>& fit_depth_m,
+                                      const nlohmann::json& resolved);
+
 
 struct FrameWriter {
   std::string dir;       // frames directory (created)

@@ -32,6 +32,10 @@ struct LammpsRunCost {
 };
 LammpsRunCost read_lammps_log(const std::string& path);  // zeros when absent
 
+// The `engine` object of a summary judged from a LAMMPS run: version, ranks, loop time, pair_coeff,
+// wall model and what the export did not map.
+nlohmann::json lammps_engine_json(const nlohmann::json& manifest, const LammpsRunCost& cost);
+
 // The classifier fed with the states in order until it decides. When the dump ends first the
 // result is unresolved with reason "run_end" (the LAMMPS run was shorter than the outcome).
 ImpactResult classify_lammps_states(const nlohmann::json& manifest, const std::vector<ProjectileState>& states);

@@ -12,6 +12,7 @@
 // the projectile is atom N + 1 (type 2).
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -53,5 +54,14 @@ nlohmann::json export_impact_deck(const ImpactJob& job, const Bed& bed, const La
 
 // The run_all.sh that runs every in.lammps found in DIR and its subdirectories.
 std::string lammps_run_all_script();
+// Writes it to `path`, executable.
+void make_run_all_executable(const std::string& path);
+
+// The parts every deck shares: units, 2D, atom style, the data file, the time step and neighbour
+// settings; then the pair style, the floor and side walls and gravity (on `gravity_group`).
+void write_lammps_script_header(std::ostream& o, const Bed& bed, double dt_s, const std::string& data_file,
+                                LammpsRelease release, const std::string& command);
+void write_lammps_script_forces(std::ostream& o, const ContactParams& contact, const Bed& bed,
+                                LammpsRelease release, const std::string& gravity_group);
 
 }  // namespace drft::dem
