@@ -19,5 +19,6 @@ int classify_lammps_map(const std::string& dir, const std::string& out_dir, bool
 void add_calibrate_command(CLI::App& app, int& exit_code);  // tools/cmd_calibrate.cpp
 void add_report_command(CLI::App& app, int& exit_code);     // tools/cmd_report.cpp
 void add_plot_command(CLI::App& app, int& exit_code);       // tools/cmd_plot.cpp
+void add_compare_command(CLI::App& app, int& exit_code);    // tools/cmd_compare.cpp
 
 }  // namespace drft::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   drft::cli::add_calibrate_command(app, exit_code);
   drft::cli::add_report_command(app, exit_code);
   drft::cli::add_plot_command(app, exit_code);
+  drft::cli::add_compare_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

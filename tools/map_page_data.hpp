@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "map_csv_read.hpp"  // page_code
+
 namespace drft::cli {
 
 // One map directory as the page's "maps" entry. `label` is how the page names the source (the
@@ -17,8 +19,5 @@ nlohmann::json map_page_entry(const std::string& dir);
 // {"format", "generator", "maps": [...]} for one or more directories (a DEM map beside a DRFT map).
 nlohmann::json map_page_data(const std::vector<std::string>& dirs);
 
-// The outcome codes of map.csv's `outcome` column as the page writes them ('0' ricochet, '1' roll-out,
-// '2' full-stop, '3' unresolved, '4' failed, '5' mixed, '9' unknown).
-char page_code(const std::string& outcome, const std::string& status);
 
 }  // namespace drft::cli

@@ -247,7 +247,7 @@ void outcome_colour(CellCode c, double& r, double& g, double& b) {
     case CellCode::Unresolved:
     case CellCode::Failed: r = 220.0 / 255, g = 20.0 / 255, b = 20.0 / 255; return;  // #dc1414
     case CellCode::Mixed: r = 150.0 / 255, g = 150.0 / 255, b = 150.0 / 255; return;  // #969696
-    case CellCode::Unknown: r = g = b = 0.6; return;
+    case CellCode::Unknown: r = g = b = 0.9; return;  // light grey: no outcome (for instance agreement in drft compare)
   }
   r = g = b = 0.6;
 }
