@@ -11,3 +11,10 @@ if(DRFT_WITH_MPI)
                    ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/dem_map/mpi)
   set_tests_properties(dem_map_mpi_invariance PROPERTIES LABELS tools TIMEOUT 300)
 endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME fit_dem_map_recovers_a_planted_medium
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/fit_dem_map_test.py $<TARGET_FILE:drft>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/fit_dem_map)
+  set_tests_properties(fit_dem_map_recovers_a_planted_medium PROPERTIES LABELS tools TIMEOUT 300)
+endif()
