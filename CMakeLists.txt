@@ -56,6 +56,7 @@ add_subdirectory(tools/common)    # drft_common: units, config, errors, outcomes
 add_subdirectory(tools/campaign)  # drft_campaign: the map engine (grid, runners, checkpoint, stats)
 add_subdirectory(solver)          # drft_solver
 add_subdirectory(dem)             # drft_dem
+add_subdirectory(dem/calibration) # drft_calibration: DEM -> medium file (drft calibrate)
 add_subdirectory(tools)           # drft executable
 
 if(DRFT_BUILD_TESTS)

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "drft/common/atomic_file.hpp"
-#include "drft/common/interrupt.hpp"
+#include "drft/common/cancel.hpp"
 #include "drft/common/metadata.hpp"
 #include "drft/common/units.hpp"
 #include "drft/dem/dem_output.hpp"
@@ -69,12 +69,13 @@ struct MapCaseRunner {
   GravityBeds beds;
   ContactLaw law;
   std::string cases_dir;
+  const CancelToken* cancel = nullptr;
 
   MapRow operator()(const MapCase& c) const {
     const Bed& bed = *beds.beds[c.gravity_index];
     const ImpactSpec s = case_impact(spec, bed, c);
     ImpactCallbacks cb;
-    cb.progress = [](double, double) { throw_if_interrupted("DEM map case stopped"); };
+    cb.progress = [this](double, double) { throw_if_cancelled(cancel, "DEM map case stopped"); };
     const ImpactResult r = run_impact(bed, law, s, cb);
     const std::string dir = cases_dir + "/" + case_directory_name(spec, c);
     ensure_directory(dir);
@@ -101,8 +102,9 @@ std::string case_directory_name(const DemMapSpec& spec, const MapCase& c) {
 }
 
 EvaluatorFactory dem_map_evaluator_factory(const DemMapSpec& spec, const GravityBeds& beds,
-                                           const std::string& cases_dir) {
-  auto runner = std::make_shared<const MapCaseRunner>(MapCaseRunner{spec, beds, make_contact_law(spec.contact), cases_dir});
+                                           const std::string& cases_dir, const CancelToken* cancel) {
+  auto runner =
+      std::make_shared<const MapCaseRunner>(MapCaseRunner{spec, beds, make_contact_law(spec.contact), cases_dir, cancel});
   return [runner]() -> CaseEvaluator {
     return [runner](const MapCase& c) { return (*runner)(c); };
   };

@@ -6,6 +6,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "drft/common/error.hpp"
+#include "drft/common/gsl_errors.hpp"
 #include "drft/common/units.hpp"
 #include "drft/solver/medium.hpp"
 #include "arc_order.hpp"
@@ -318,6 +319,7 @@ ScaledMedium scale_medium(const Medium& medium, const Projectile& p) {
 
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {
   if (n < 1) throw NumericsError("Gauss-Legendre order must be >= 1");
+  use_gsl_error_codes();
   gsl_integration_glfixed_table* t = gsl_integration_glfixed_table_alloc(static_cast<std::size_t>(n));
   if (!t) throw NumericsError("Gauss-Legendre table allocation failed");
   nodes.resize(n);

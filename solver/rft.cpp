@@ -9,6 +9,7 @@
 #include <gsl/gsl_spline2d.h>
 
 #include "drft/common/error.hpp"
+#include "drft/common/gsl_errors.hpp"
 #include "drft/common/units.hpp"
 
 namespace drft {
@@ -50,10 +51,22 @@ struct AlphaTable::Gsl {
   }
 };
 
+namespace {
+
+// A GSL evaluation status other than success (a NaN angle, for example) is an error, not a value.
+void check_eval(int status, double beta, double gamma) {
+  if (status == GSL_SUCCESS) return;
+  throw NumericsError("alpha table: GSL evaluation failed at beta = " + std::to_string(beta) +
+                      " rad, gamma = " + std::to_string(gamma) + " rad: " + gsl_strerror(status));
+}
+
+}  // namespace
+
 AlphaTable::AlphaTable(std::vector<double> beta, std::vector<double> gamma, std::vector<double> alpha0_x,
                        std::vector<double> alpha0_z, bool bicubic)
     : beta_(std::move(beta)), gamma_(std::move(gamma)), ax_(std::move(alpha0_x)), az_(std::move(alpha0_z)),
       bicubic_(bicubic), gsl_(std::make_unique<Gsl>()) {
+  use_gsl_error_codes();
   const std::size_t nb = beta_.size(), ng = gamma_.size();
   const gsl_interp2d_type* type = bicubic_ ? gsl_interp2d_bicubic : gsl_interp2d_bilinear;
   const std::size_t min_size = gsl_interp2d_type_min_size(type);
@@ -84,8 +97,8 @@ AlphaPair AlphaTable::eval(double beta, double gamma) const {
   const double b = clamp(beta, beta_), g = clamp(gamma, gamma_);
   double vx = 0, vz = 0;
   // Passing null accelerators keeps eval thread-safe (accelerators are mutable caches).
-  gsl_spline2d_eval_e(gsl_->x, g, b, nullptr, nullptr, &vx);
-  gsl_spline2d_eval_e(gsl_->z, g, b, nullptr, nullptr, &vz);
+  check_eval(gsl_spline2d_eval_e(gsl_->x, g, b, nullptr, nullptr, &vx), beta, gamma);
+  check_eval(gsl_spline2d_eval_e(gsl_->z, g, b, nullptr, nullptr, &vz), beta, gamma);
   return {vx, vz};
 }
 
@@ -96,12 +109,12 @@ AlphaTable::Gradient AlphaTable::eval_gradient(double beta, double gamma) const 
   const double c = std::min(std::max(gamma, gamma_.front()), gamma_.back());
   // GSL's x axis is gamma, its y axis beta (constructor). A clamped axis has no slope.
   if (c == gamma) {
-    gsl_spline2d_eval_deriv_x_e(gsl_->x, c, b, nullptr, nullptr, &g.d_gamma.x);
-    gsl_spline2d_eval_deriv_x_e(gsl_->z, c, b, nullptr, nullptr, &g.d_gamma.z);
+    check_eval(gsl_spline2d_eval_deriv_x_e(gsl_->x, c, b, nullptr, nullptr, &g.d_gamma.x), beta, gamma);
+    check_eval(gsl_spline2d_eval_deriv_x_e(gsl_->z, c, b, nullptr, nullptr, &g.d_gamma.z), beta, gamma);
   }
   if (b == beta) {
-    gsl_spline2d_eval_deriv_y_e(gsl_->x, c, b, nullptr, nullptr, &g.d_beta.x);
-    gsl_spline2d_eval_deriv_y_e(gsl_->z, c, b, nullptr, nullptr, &g.d_beta.z);
+    check_eval(gsl_spline2d_eval_deriv_y_e(gsl_->x, c, b, nullptr, nullptr, &g.d_beta.x), beta, gamma);
+    check_eval(gsl_spline2d_eval_deriv_y_e(gsl_->z, c, b, nullptr, nullptr, &g.d_beta.z), beta, gamma);
   }
   return g;
 }

@@ -12,7 +12,7 @@ add_custom_command(
   COMMENT "Embedding the map explorer page")
 add_library(drft_tools STATIC ${DRFT_TOOL_SOURCES} ${DRFT_PAGE_ASSETS})
 target_include_directories(drft_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(drft_tools PUBLIC drft_solver drft_dem drft_campaign CLI11::CLI11 PkgConfig::CAIRO)
+target_link_libraries(drft_tools PUBLIC drft_solver drft_dem drft_calibration drft_campaign CLI11::CLI11 PkgConfig::CAIRO)
 if(DRFT_WITH_MPI)
   target_link_libraries(drft_tools PUBLIC MPI::MPI_CXX)
   target_compile_definitions(drft_tools PUBLIC DRFT_WITH_MPI=1)

@@ -12,12 +12,12 @@
 #include "drft/common/error.hpp"
 #include "drft/common/units.hpp"
 
-namespace drft::cli::calibrate {
+namespace drft::calibration {
 
 namespace {
 
-using Surface = CairoSurface;
-using Context = CairoContext;
+using Surface = cli::CairoSurface;
+using Context = cli::CairoContext;
 
 cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
@@ -222,4 +222,4 @@ void plot_alpha_fit(const Calibration& c, const CalibrationSpec& spec, const std
   write_png(s.get(), path);
 }
 
-}  // namespace drft::cli::calibrate
+}  // namespace drft::calibration

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "calibrate_analysis.hpp"
+#include "drft/calibration/analysis.hpp"
 
-namespace drft::cli::calibrate {
+namespace drft::calibration {
 
 // Grid of panels (rows beta, columns gamma): -F_z/L and -F_x/L [N/m] against the
 // centre depth [mm], fitted window in bold with the fitted line. Atomic write.
@@ -16,4 +16,4 @@ void plot_force_depth(const Calibration& c, const CalibrationSpec& spec, const s
 // points with error bars, generic Fourier fit as lines. Atomic write.
 void plot_alpha_fit(const Calibration& c, const CalibrationSpec& spec, const std::string& png_path);
 
-}  // namespace drft::cli::calibrate
+}  // namespace drft::calibration

@@ -2,12 +2,12 @@
 
 #include <cstdio>
 #include <exception>
-#include <filesystem>
 
 #include "config_kind.hpp"
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
-#include "drft/common/interrupt.hpp"
+#include "drft/common/overrides.hpp"
+#include "drft/common/cancel.hpp"
 #include "drft/common/progress.hpp"
 
 namespace drft::cli {
@@ -37,33 +37,9 @@ void add_job_options(CLI::App& cmd, JobOptions& opts, const std::string& default
                "Read and check the config and the files it names, say what would run, run and write nothing");
 }
 
-namespace {
-
-// True for a key whose value names a file: its last segment is one of the path keys of the configs.
-bool is_path_key(const std::string& key) {
-  const auto dot = key.rfind('.');
-  const std::string last = dot == std::string::npos ? key : key.substr(dot + 1);
-  return last == "medium" || last == "bed" || last == "config" || last == "path" || last == "file";
-}
-
-// A relative file path in a --set of a path key, made absolute against the working directory. A name
-// without a folder or an extension (a medium preset such as paper_fit) is left alone.
-std::string with_cwd_path(const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || !is_path_key(assignment.substr(0, eq))) return assignment;
-  const std::string text = assignment.substr(eq + 1);
-  if (text.empty() || text.front() == '"' || text.front() == '{' || text.front() == '[') return assignment;
-  const std::filesystem::path p(text);
-  if (p.is_absolute() || (!p.has_parent_path() && !p.has_extension())) return assignment;
-  return assignment.substr(0, eq + 1) + (std::filesystem::current_path() / p).lexically_normal().string();
-}
-
-}  // namespace
-
 void apply_command_line(nlohmann::json& root, const std::vector<std::string>& sets,
                         const std::vector<std::string>& unsets) {
-  for (const auto& k : unsets) apply_unset(root, k);
-  for (const auto& s : sets) apply_override(root, with_cwd_path(s));
+  apply_overrides(root, sets, unsets);
 }
 
 nlohmann::json load_config(const JobOptions& opts) {
@@ -97,7 +73,7 @@ int guarded(const std::function<int()>& body) {
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitUsage;
-  } catch (const InterruptedError& e) {  // SIGINT / SIGTERM seen by a worker loop (interrupt.hpp)
+  } catch (const InterruptedError& e) {  // a job stopped by its cancel token (cli_interrupt.hpp)
     std::fprintf(stderr, "%s\n", e.what());
     return kExitInterrupted;
   } catch (const Error& e) {

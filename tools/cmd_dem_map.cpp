@@ -7,13 +7,13 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "cli_interrupt.hpp"
 #include "commands.hpp"
 #include "drft/campaign/map_builder.hpp"
 #include "drft/campaign/map_checkpoint.hpp"
 #include "drft/campaign/map_csv.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/error.hpp"
-#include "drft/common/interrupt.hpp"
 #include "drft/common/progress.hpp"
 #include "drft/common/units.hpp"
 #include "drft/dem/dem_map.hpp"
@@ -258,9 +258,9 @@ int run_dem_map(const DemMapOptions& o, const MpiSession& mpi) {
     local_finished = [&](const MapCase& c, const MapRow& r) { rank_checkpoint->append(c.cell, r); };
   }
   const std::string cases_dir = out_path(o, "cases");
-  const EvaluatorFactory factory = with_debug_hooks(dem_map_evaluator_factory(spec, beds, cases_dir), spec.debug);
+  const EvaluatorFactory factory = with_debug_hooks(dem_map_evaluator_factory(spec, beds, cases_dir, &cli_cancel_token()), spec.debug);
   std::unique_ptr<CaseRunner> runner =
-      make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads), mpi, local_finished);
+      make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads, &cli_cancel_token()), mpi, local_finished);
   MapBuildOptions build;
   build.resumed = o.resume ? &resumed : nullptr;
   const MapResult result = build_map(cases, build, *runner, sinks);

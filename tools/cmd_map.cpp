@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "cli_interrupt.hpp"
 #include "commands.hpp"
 #include "drft/common/atomic_file.hpp"
 #include "drft/common/config_reader.hpp"
@@ -20,6 +21,7 @@
 #include "drft/common/units.hpp"
 #include "drft/solver/map_cells.hpp"
 #include "drft/solver/map_evaluator.hpp"
+#include "drft/solver/map_job.hpp"
 #include "drft/solver/map_output.hpp"
 #include "drft/solver/map_spec.hpp"
 #include "drft/campaign/map_stats.hpp"
@@ -42,15 +44,6 @@ struct MapCliOptions {
 
 std::string out_path(const MapCliOptions& o, const char* name) {
   return (std::filesystem::path(o.job.out_dir) / name).string();
-}
-
-// Temporary files a killed run left behind (only this command's own names).
-void remove_stale_temporaries(const std::string& dir) {
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("map", 0) == 0 && name.find(".tmp-") != std::string::npos) std::filesystem::remove(e.path(), ec);
-  }
 }
 
 std::string panel_title(const MapSpec& spec, std::size_t g) {
@@ -135,34 +128,6 @@ void label_axes(const MapSpec& spec, const MapGrid& grid, MapPicture& pic) {
   }
 }
 
-// map.csv of a generic map: the base columns from each cell's own setup (its gravity, Fr, angle,
-// speed), then a column per axis key.
-std::unique_ptr<MapCsvWriter> generic_csv(const std::string& path, const MapSpec& spec, const MapGrid& grid) {
-  const std::string extra = "," + spec.generic[0].key + "," + spec.generic[1].key;
-  return std::make_unique<MapCsvWriter>(path, spec.base.projectile.radius_m, extra,
-                                        [&grid](std::ostream& out, const MapCase& c) {
-                                          char buf[64];
-                                          std::snprintf(buf, sizeof buf, ",%.10g,%.10g", grid.froude()[c.froude_index],
-                                                        grid.angle_deg()[c.angle_index]);
-                                          out << buf;
-                                        });
-}
-
-void write_generic_row(MapCsvWriter& csv, const MapSpec& spec, const MapCase& c, const MapRow& r) {
-  MapCase cell = c;
-  double radius = std::nan("");
-  try {
-    const ImpactSpec s = generic_cell_spec(spec, c.gravity_index, c.froude, c.angle_deg);
-    cell.gravity_mps2 = s.gravity_mps2;
-    cell.froude = s.launch.froude;
-    cell.angle_deg = rad_to_deg(s.launch.angle_rad);
-    radius = s.projectile.radius_m;
-  } catch (const ConfigError&) {  // the row is failed with the reason; its launch is unknown
-    cell.froude = cell.angle_deg = std::nan("");
-  }
-  csv.row(cell, r, radius);
-}
-
 // Progress lines: one for a full map, one per refinement level for an adaptive map.
 struct ProgressSink {
   bool enabled = false;
@@ -176,34 +141,8 @@ struct ProgressSink {
   }
 };
 
-// Everything rank 0 writes while the map runs: the streamed csv, the checkpoint, progress.
-struct MapWriters {
-  std::unique_ptr<CheckpointWriter> checkpoint;
-  std::unique_ptr<MapCsvWriter> csv;
-  ProgressSink progress;
-
-  const MapSpec* generic = nullptr;  // a generic map: rows written with each cell's own setup
-
-  MapSinks sinks() {
-    MapSinks s;
-    if (csv) {
-      s.csv_row = [this](const MapCase& c, const MapRow& r) {
-        if (generic != nullptr) write_generic_row(*csv, *generic, c, r); else csv->row(c, r);
-      };
-      s.finished = [this](const MapCase& c, const MapRow& r) {
-        checkpoint->append(c.cell, r);
-        progress.advance();
-      };
-    }
-    s.batch_started = [this](const std::string& label, std::size_t n) { progress.start(label, n); };
-    return s;
-  }
-};
-
-void write_final_outputs(const MapCliOptions& o, const MapSpec& spec, const MapGrid& grid, const MapResult& result,
-                         const MapStats& stats, const MapRunInfo& info) {
-  write_file_atomic(out_path(o, "map.json"), map_summary_json(spec, grid, result, stats, info).dump(2) + "\n");
-  if (!o.pictures) return;
+void write_pictures(const MapCliOptions& o, const MapSpec& spec, const MapGrid& grid, const MapResult& result,
+                    const MapStats& stats) {
   MapPicture pic{&grid, &result.codes, {}, heading(spec, grid, stats)};
   for (std::size_t g = 0; g < grid.n_gravity(); ++g) pic.panel_titles.push_back(panel_title(spec, g));
   label_axes(spec, grid, pic);
@@ -253,50 +192,39 @@ int run_map(const MapCliOptions& o, const MpiSession& mpi) {
   });
   const std::size_t threads = o.threads > 0 ? o.threads : default_thread_count();
 
-  if (writer) {
-    ensure_directory(o.job.out_dir);
-    remove_stale_temporaries(o.job.out_dir);
-  }
-  const std::string fingerprint = map_fingerprint(map_spec_to_json(spec, false).dump());
-  const std::string checkpoint_path = out_path(o, "map.checkpoint");
-  RowStore resumed;
-  if (o.resume) resumed = read_checkpoint(checkpoint_path, fingerprint, grid.size());
+  ProgressSink progress;
+  progress.enabled = writer && progress_enabled(o.job);
+  MapJobOptions job_options;
+  job_options.out_dir = o.job.out_dir;
+  job_options.resume = o.resume;
+  job_options.writer = writer;
+  job_options.batch_started = [&progress](const std::string& label, std::size_t n) { progress.start(label, n); };
+  job_options.case_finished = [&progress] { progress.advance(); };
+  MapJob job(spec, job_options);
 
-  MapWriters out;
-  out.progress.enabled = writer && progress_enabled(o.job);
-  if (writer) {
-    out.checkpoint = std::make_unique<CheckpointWriter>(checkpoint_path, fingerprint, o.resume ? &resumed : nullptr);
-    out.csv = spec.is_generic() ? generic_csv(out_path(o, "map.csv"), spec, grid)
-                                : std::make_unique<MapCsvWriter>(out_path(o, "map.csv"), spec.base.projectile.radius_m);
-  }
-  if (spec.is_generic()) out.generic = &spec;
   const bool html = o.html && !spec.is_generic();  // the page shows Fr x angle maps only
   // Paths of the first gravity serve them all: the solver is Froude-exact.
   const PathPlan plan = path_plan(grid.n_angle(), grid.n_froude(), 1);
   PathStore paths;
-  const EvaluatorFactory factory = with_debug_hooks(
-      spec.is_generic() ? generic_evaluator_factory(spec) : impact_evaluator_factory(spec, html ? &paths : nullptr, plan),
-      spec.debug);
-  std::unique_ptr<CaseRunner> runner = make_distributed_runner(std::make_unique<ThreadRunner>(factory, threads), mpi);
-
-  MapBuildOptions build;
-  build.refine = spec.refine;
-  build.resumed = o.resume ? &resumed : nullptr;
-  const MapResult result = build_map(grid, build, *runner, out.sinks());
-  if (out.progress.bar) out.progress.bar->finish();
+  std::unique_ptr<CaseRunner> runner = make_distributed_runner(
+      std::make_unique<ThreadRunner>(job.evaluator_factory(html ? &paths : nullptr, plan), threads, &cli_cancel_token()),
+      mpi);
+  const MapResult result = job.solve(*runner);
+  if (progress.bar) progress.bar->finish();
   if (html) gather_paths(o, mpi, paths, plan);
   if (!writer) return kExitOk;
 
-  const MapStats stats = compute_map_stats(grid, result.codes);
-  out.csv->commit();
-  write_final_outputs(o, spec, grid, result, stats, MapRunInfo{threads, static_cast<std::size_t>(mpi.size()), o.resume});
+  const MapStats stats =
+      job.finish_outputs(result, MapRunInfo{threads, static_cast<std::size_t>(mpi.size()), o.resume});
+  if (o.pictures) write_pictures(o, spec, grid, result, stats);
   if (html) write_page(o, paths, plan);
-  out.checkpoint->remove();
+  job.remove_checkpoint();
   if (!o.job.quiet) print_summary(spec, grid, result, stats, o);
   return kExitOk;
 }
 
 int run_map_guarded(const MapCliOptions& o) {
+  const InterruptScope on_sigint;  // SIGINT/SIGTERM while solving: stop cleanly (cli_interrupt.hpp)
   MpiSession mpi;
   const int code = guarded_job(o.job.config, "map", [&] { return run_map(o, mpi); });
   if (code != kExitOk && mpi.active()) mpi.abort(code);

@@ -2,7 +2,6 @@
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
-#include <gsl/gsl_errno.h>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -10,7 +9,6 @@
 #include "drft/common/metadata.hpp"
 
 int main(int argc, char** argv) {
-  gsl_set_error_handler_off();  // GSL's default handler aborts; we check return codes
   CLI::App app{
       "drft: predict ricochet, roll-out or full-stop of a disc hitting a granular bed\n"
       "(Dynamic Resistive Force Theory with exact Froude scaling, plus a 2D DEM for calibration)."};

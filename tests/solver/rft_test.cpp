@@ -4,6 +4,7 @@
 // independent script), a direct trigonometric evaluation of the Fourier sum written here (second
 // method), the bilinear interpolation error bound, and the design §6.5 energy bound.
 #include <gtest/gtest.h>
+#include <gsl/gsl_interp.h>
 
 #include <cmath>
 #include <memory>
@@ -275,6 +276,17 @@ TEST(RftTable, ReproducesFourierAtNodesAndWithinBilinearBound) {
   const AlphaPair u = t.eval_unit(std::cos(0.6), std::sin(0.6), std::cos(-0.7), std::sin(-0.7));
   EXPECT_NEAR(v.x, u.x, 1e-14);
   EXPECT_NEAR(v.z, u.z, 1e-14);
+}
+
+// The library turns GSL's aborting error handler off itself (once), not the CLI's main: after a
+// table is built, a GSL error is a returned status (this test binary never touches the handler;
+// with the default handler the call below would abort the process).
+TEST(RftTable, GslErrorsAreStatusesNotAborts) {
+  const int n = 4;
+  std::vector<double> axis = {-kPi / 2, -0.5, 0.5, kPi / 2}, values(n * n, 1.0);
+  const AlphaTable table(axis, axis, values, values, false);
+  EXPECT_EQ(gsl_interp_alloc(gsl_interp_linear, 1), nullptr);  // too few points: GSL_EINVAL, returned
+  EXPECT_DOUBLE_EQ(table.eval(0.1, 0.2).z, 1.0);
 }
 
 TEST(RftEnergy, ElementPowerIsNegativeOnOneDegreeGrid) {

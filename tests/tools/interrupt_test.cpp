@@ -10,7 +10,8 @@
 #include <filesystem>
 #include <thread>
 
-#include "drft/common/interrupt.hpp"
+#include "cli_interrupt.hpp"
+#include "drft/common/cancel.hpp"
 #include "map_cli_util.hpp"
 #include "subprocess_util.hpp"
 
@@ -110,21 +111,37 @@ TEST(Interrupt, SigintStopsADemIntrusionWithoutPartialOutputs) {
 }
 
 TEST(Interrupt, FlagAndScope) {
-  clear_interrupt();
+  using namespace drft::cli;
+  cli_cancel_token().clear();
   EXPECT_FALSE(interrupted());
   EXPECT_NO_THROW(throw_if_interrupted("x"));
   {
     const InterruptScope scope;
-    ASSERT_EQ(::raise(SIGINT), 0);  // handled: sets the flag, the test keeps running
+    ASSERT_EQ(::raise(SIGINT), 0);  // handled: requests the CLI's token, the test keeps running
     EXPECT_TRUE(interrupted());
     EXPECT_EQ(interrupt_signal(), SIGINT);
     EXPECT_THROW(throw_if_interrupted("map"), InterruptedError);
   }
-  clear_interrupt();
-  request_interrupt();
-  EXPECT_TRUE(interrupted());
-  clear_interrupt();
+  cli_cancel_token().clear();
   EXPECT_FALSE(interrupted());
+}
+
+// A job's own token: independent of the CLI's, null never cancels, the message names the cause.
+TEST(Interrupt, TokenOfAJob) {
+  EXPECT_NO_THROW(throw_if_cancelled(nullptr, "x"));
+  CancelToken token;
+  EXPECT_FALSE(cancelled(&token));
+  token.request();
+  EXPECT_TRUE(cancelled(&token));
+  EXPECT_FALSE(cli::interrupted());
+  try {
+    throw_if_cancelled(&token, "map");
+    ADD_FAILURE() << "no throw";
+  } catch (const InterruptedError& e) {
+    EXPECT_STREQ(e.what(), "interrupted by cancelled (map)");
+  }
+  token.clear();
+  EXPECT_FALSE(cancelled(&token));
 }
 
 }  // namespace

@@ -6,9 +6,12 @@
 #include <mutex>
 #include <thread>
 
-#include "drft/common/interrupt.hpp"
 
 namespace drft {
+
+namespace {
+constexpr const char* kStopped = "finished cases are in the checkpoint; rerun with --resume";
+}  // namespace
 
 MapRow evaluate_isolated(const CaseEvaluator& evaluator, const MapCase& c) {
   try {
@@ -20,23 +23,23 @@ MapRow evaluate_isolated(const CaseEvaluator& evaluator, const MapCase& c) {
   }
 }
 
-ThreadRunner::ThreadRunner(const EvaluatorFactory& factory, std::size_t threads) {
+ThreadRunner::ThreadRunner(const EvaluatorFactory& factory, std::size_t threads, const CancelToken* cancel)
+    : cancel_(cancel) {
   const std::size_t n = threads == 0 ? 1 : threads;
   evaluators_.reserve(n);
   for (std::size_t k = 0; k < n; ++k) evaluators_.push_back(factory());
 }
 
 std::vector<MapRow> ThreadRunner::run(const std::vector<MapCase>& cases, const RowCallback& on_row) {
-  const InterruptScope on_sigint;  // SIGINT/SIGTERM while solving: stop cleanly (interrupt.hpp)
   std::vector<MapRow> rows(cases.size());
   std::atomic<std::size_t> next{0};
   std::mutex report_mutex;
   std::exception_ptr report_error;  // a failing on_row (e.g. a full disk) stops the batch
   auto work = [&](const CaseEvaluator& evaluator) {
     for (std::size_t k = next++; k < cases.size(); k = next++) {
-      if (interrupted()) return;  // SIGINT/SIGTERM: take no new case; run() throws below (interrupt.hpp)
+      if (cancelled(cancel_)) return;  // take no new case; run() throws below (cancel.hpp)
       rows[k] = evaluate_isolated(evaluator, cases[k]);
-      if (interrupted()) return;  // a case cut short by the interruption is not a result: not reported
+      if (cancelled(cancel_)) return;  // a case cut short by the cancellation is not a result: not reported
       if (!on_row) continue;
       std::lock_guard<std::mutex> lock(report_mutex);
       if (report_error) return;
@@ -53,7 +56,7 @@ std::vector<MapRow> ThreadRunner::run(const std::vector<MapCase>& cases, const R
   if (n <= 1) {
     if (!cases.empty()) work(evaluators_.front());
     if (report_error) std::rethrow_exception(report_error);
-    throw_if_interrupted("finished cases are in the checkpoint; rerun with --resume");  // interrupt.hpp
+    throw_if_cancelled(cancel_, kStopped);
     return rows;
   }
   std::vector<std::thread> pool;
@@ -61,7 +64,7 @@ std::vector<MapRow> ThreadRunner::run(const std::vector<MapCase>& cases, const R
   for (std::size_t w = 0; w < n; ++w) pool.emplace_back(work, std::cref(evaluators_[w]));
   for (auto& t : pool) t.join();
   if (report_error) std::rethrow_exception(report_error);
-  throw_if_interrupted("finished cases are in the checkpoint; rerun with --resume");  // interrupt.hpp
+  throw_if_cancelled(cancel_, kStopped);
   return rows;
 }
 

@@ -11,6 +11,7 @@
 
 #include "drft/campaign/map_grid.hpp"
 #include "drft/campaign/map_row.hpp"
+#include "drft/common/cancel.hpp"
 
 namespace drft {
 
@@ -31,15 +32,18 @@ class CaseRunner {
   virtual std::size_t workers() const = 0;
 };
 
-// std::thread pool; one evaluator per thread, cases handed out one at a time.
+// std::thread pool; one evaluator per thread, cases handed out one at a time. When `cancel` (may be
+// null; it must outlive the runner) is requested, no new case starts, a case cut short is not
+// reported, and run() throws InterruptedError once the workers stopped.
 class ThreadRunner : public CaseRunner {
  public:
-  ThreadRunner(const EvaluatorFactory& factory, std::size_t threads);
+  ThreadRunner(const EvaluatorFactory& factory, std::size_t threads, const CancelToken* cancel = nullptr);
   std::vector<MapRow> run(const std::vector<MapCase>& cases, const RowCallback& on_row) override;
   std::size_t workers() const override { return evaluators_.size(); }
 
  private:
   std::vector<CaseEvaluator> evaluators_;
+  const CancelToken* cancel_ = nullptr;
 };
 
 // Default thread count: hardware concurrency (at least 1).

@@ -19,6 +19,7 @@
 #include "drft/campaign/map_row.hpp"
 #include "drft/campaign/map_runner.hpp"
 #include "drft/campaign/map_stats.hpp"
+#include "drft/common/cancel.hpp"
 #include "drft/dem/bed.hpp"
 #include "drft/dem/bed_job.hpp"
 #include "drft/dem/dem_config.hpp"
@@ -72,9 +73,10 @@ GravityBeds prepare_gravity_beds(const DemMapSpec& spec, const std::string& beds
 std::string case_directory_name(const DemMapSpec& spec, const MapCase& c);
 
 // Evaluators running each case as a DEM impact on its gravity's bed; writes
-// cases_dir/<case>/summary.json (and trajectory.csv) and returns the row.
+// cases_dir/<case>/summary.json (and trajectory.csv) and returns the row. A requested `cancel`
+// (may be null; it must outlive the evaluators) stops a running case within 1000 DEM steps.
 EvaluatorFactory dem_map_evaluator_factory(const DemMapSpec& spec, const GravityBeds& beds,
-                                           const std::string& cases_dir);
+                                           const std::string& cases_dir, const CancelToken* cancel = nullptr);
 
 // Cell codes from the case codes (combine_repeats over the positions of each cell).
 std::vector<CellCode> combine_case_codes(const MapGrid& case_grid, const std::vector<CellCode>& case_codes);

@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calibrate_runs.hpp"
-#include "calibrate_spec.hpp"
+#include "drft/calibration/plate_runs.hpp"
+#include "drft/calibration/spec.hpp"
 #include "drft/dem/calibration.hpp"
 #include "drft/solver/medium.hpp"
 
-namespace drft::cli::calibrate {
+namespace drft::calibration {
 
 // Bulk properties of a bed (window 3 grain diameters inside the walls, below the surface).
 struct BedStats {
@@ -63,4 +63,4 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
 // fit_x,fit_z (generic Fourier), inertial_max, samples.
 std::string table_csv(const Calibration& c);
 
-}  // namespace drft::cli::calibrate
+}  // namespace drft::calibration

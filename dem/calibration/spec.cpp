@@ -1,4 +1,4 @@
-#include "calibrate_spec.hpp"
+#include "drft/calibration/spec.hpp"
 
 #include <cmath>
 #include <optional>
@@ -6,7 +6,7 @@
 #include "drft/common/config_reader.hpp"
 #include "drft/common/error.hpp"
 
-namespace drft::cli::calibrate {
+namespace drft::calibration {
 
 namespace {
 
@@ -184,4 +184,4 @@ CalibrationSpec read_calibration_spec(const json& root_json, const std::string& 
   return s;
 }
 
-}  // namespace drft::cli::calibrate
+}  // namespace drft::calibration

@@ -1,4 +1,4 @@
-#include "calibrate_analysis.hpp"
+#include "drft/calibration/analysis.hpp"
 
 #include <cmath>
 #include <limits>
@@ -11,7 +11,7 @@
 #include "drft/dem/bed.hpp"
 #include "drft/dem/particles.hpp"
 
-namespace drft::cli::calibrate {
+namespace drft::calibration {
 
 namespace {
 
@@ -423,4 +423,4 @@ std::string table_csv(const Calibration& c) {
   return o.str();
 }
 
-}  // namespace drft::cli::calibrate
+}  // namespace drft::calibration

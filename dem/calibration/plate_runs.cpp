@@ -1,4 +1,4 @@
-#include "calibrate_runs.hpp"
+#include "drft/calibration/plate_runs.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -15,7 +15,7 @@
 #include "drft/common/units.hpp"
 #include "drft/dem/time_step.hpp"
 
-namespace drft::cli::calibrate {
+namespace drft::calibration {
 
 namespace {
 
@@ -274,17 +274,19 @@ std::vector<RunSpec> plan_all_runs(const CalibrationSpec& spec, const dem::Bed& 
   return out;
 }
 
-RunResult execute_run(const RunSpec& spec, const dem::Bed& bed, const dem::ContactLaw& law) {
+RunResult execute_run(const RunSpec& spec, const dem::Bed& bed, const dem::ContactLaw& law, const CancelToken* cancel) {
   RunResult r;
   r.spec = spec;
+  dem::IntrusionCallbacks cb;
+  cb.progress = [cancel](double, double) { throw_if_cancelled(cancel, "calibration stopped; rerun with --resume"); };
   dem::IntrusionResult ir;
   if (spec.cavity) {
     const double x0 = *spec.plate.x_m;
     const double z0 = bed.surface_z_m + *spec.plate.start_depth_m;
     const dem::Bed cut = remove_grains(bed, overlapping_grains(bed, spec.plate, x0, z0), r.removed_grains);
-    ir = dem::run_plate_intrusion(cut, law, spec.plate);
+    ir = dem::run_plate_intrusion(cut, law, spec.plate, cb);
   } else {
-    ir = dem::run_plate_intrusion(bed, law, spec.plate);
+    ir = dem::run_plate_intrusion(bed, law, spec.plate, cb);
   }
   r.samples = std::move(ir.samples);
   r.dt_s = ir.dt_s;
@@ -325,7 +327,8 @@ std::optional<RunResult> load_run(const std::string& path, const RunSpec& spec) 
 }
 
 std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const dem::Bed* beds[3], const dem::ContactLaw& law,
-                               int threads, bool resume, const std::string& run_dir, const RunDone& on_done) {
+                               int threads, bool resume, const std::string& run_dir, const RunDone& on_done,
+                               const CancelToken* cancel) {
   std::vector<RunResult> results(specs.size());
   std::vector<std::size_t> order(specs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -358,7 +361,7 @@ std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const dem::Bed
         } else {
           const dem::Bed* bed = beds[static_cast<int>(s.bed)];
           if (bed == nullptr) throw Error("calibrate: run " + s.id + " needs a bed that was not built");
-          r = execute_run(s, *bed, law);
+          r = execute_run(s, *bed, law, cancel);
           save_run(path, r);
         }
         std::lock_guard<std::mutex> lock(mu);
@@ -381,4 +384,4 @@ std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const dem::Bed
   return results;
 }
 
-}  // namespace drft::cli::calibrate
+}  // namespace drft::calibration

@@ -11,13 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calibrate_spec.hpp"
+#include "drft/calibration/spec.hpp"
+#include "drft/common/cancel.hpp"
 #include "drft/dem/bed.hpp"
 #include "drft/dem/calibration.hpp"
 #include "drft/dem/contact_law.hpp"
 #include "drft/dem/intrusion.hpp"
 
-namespace drft::cli::calibrate {
+namespace drft::calibration {
 
 namespace calib = drft::dem::calib;
 
@@ -64,8 +65,10 @@ RunSpec plan_plate_run(const CalibrationSpec& spec, const BedGeometry& bed, cons
 std::vector<RunSpec> plan_all_runs(const CalibrationSpec& spec, const dem::Bed& main, const dem::Bed* wide,
                                    const dem::Bed* gravity_bed, const dem::ContactLaw& law);
 
-// Run one plate intrusion (removing the grains under the plate first when spec.cavity).
-RunResult execute_run(const RunSpec& spec, const dem::Bed& bed, const dem::ContactLaw& law);
+// Run one plate intrusion (removing the grains under the plate first when spec.cavity). A requested
+// `cancel` (may be null) stops it within 1000 DEM steps with InterruptedError.
+RunResult execute_run(const RunSpec& spec, const dem::Bed& bed, const dem::ContactLaw& law,
+                      const CancelToken* cancel = nullptr);
 
 // Per-run results file (atomic). load_run returns nothing when the file is absent
 // or was made for a different spec.
@@ -74,10 +77,11 @@ std::optional<RunResult> load_run(const std::string& path, const RunSpec& spec);
 
 // Runs every spec on `threads` threads; results in spec order. With `resume`, a
 // run whose results file in `run_dir` matches its spec is loaded instead of run.
-// `on_done(result, finished_weight, total_weight)` is called (serialised) after each run.
+// `on_done(result, finished_weight, total_weight)` is called (serialised) after each run. A requested
+// `cancel` stops every thread (finished runs keep their results files) and throws InterruptedError.
 using RunDone = std::function<void(const RunResult&, double, double)>;
 std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const dem::Bed* beds[3],
                                const dem::ContactLaw& law, int threads, bool resume, const std::string& run_dir,
-                               const RunDone& on_done);
+                               const RunDone& on_done, const CancelToken* cancel = nullptr);
 
-}  // namespace drft::cli::calibrate
+}  // namespace drft::calibration

@@ -11,7 +11,7 @@
 
 #include "drft/dem/dem_config.hpp"
 
-namespace drft::cli::calibrate {
+namespace drft::calibration {
 
 struct PlateSettings {
   double length_m = 0.01615;          // plate length L (~ projectile diameter D)
@@ -68,4 +68,4 @@ struct CalibrationSpec {
 // `config_dir` resolves relative paths inside the bed section.
 CalibrationSpec read_calibration_spec(const nlohmann::json& root, const std::string& config_dir);
 
-}  // namespace drft::cli::calibrate
+}  // namespace drft::calibration
