@@ -17,6 +17,8 @@ option(DRFT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DRFT_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
 option(DRFT_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 set(DRFT_SANITIZE "" CACHE STRING "Comma-separated sanitizers, e.g. address,undefined")
+set(DRFT_WITH_PYTHON "AUTO" CACHE STRING
+    "Build the Python module drft (tools/python): AUTO (when Python 3 Development + pybind11 are found), ON, OFF")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(DRFT_SANITIZE)
@@ -38,6 +40,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(DRFT_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
+include(tools/python/python_option.cmake)  # sets DRFT_PYTHON_ENABLED (and position-independent code)
 
 # Version metadata recorded in every output file. The git hash is taken at build time (every build),
 # not at configure time, so it follows commits made after cmake ran.
@@ -56,8 +59,11 @@ add_subdirectory(tools/common)    # drft_common: units, config, errors, outcomes
 add_subdirectory(tools/campaign)  # drft_campaign: the map engine (grid, runners, checkpoint, stats)
 add_subdirectory(solver)          # drft_solver
 add_subdirectory(dem)             # drft_dem
-add_subdirectory(dem/calibration) # drft_calibration: DEM -> medium file (drft calibrate)
+add_subdirectory(dem/calibration) # drft_calibration: DEM -> medium file (drft calibrate, drft.calibrate)
 add_subdirectory(tools)           # drft executable
+if(DRFT_PYTHON_ENABLED)
+  add_subdirectory(tools/python)  # the Python module drft (build/python/drft)
+endif()
 
 if(DRFT_BUILD_TESTS)
   enable_testing()

@@ -97,11 +97,11 @@ void maybe_regravitate(Bed& bed, const ContactLaw& law, const std::optional<doub
   if (!rep.converged) warn(o, "relaxation to the new gravity did not reach the kinetic-energy threshold");
 }
 
-// The run's start shared by impact and intrude: the output directory, the re-gravitated bed and
-// the frames wired into the callbacks.
+// The run's start shared by impact and intrude: the output directory, the re-gravitated bed, and
+// the frames and the progress of `phase` (with the cancel token) wired into the callbacks.
 template <class Job, class Callbacks>
 void start_run(const Job& job, const ContactLaw& law, Bed& bed, nlohmann::json& summary, FrameWriter& fw,
-               Callbacks& cb, const DemJobOptions& o) {
+               Callbacks& cb, const DemJobOptions& o, const char* phase) {
   ensure_directory(o.out_dir);
   maybe_regravitate(bed, law, job.gravity_mps2, job.relax, o, summary);
   fw = frame_writer(o.out_dir, job.output);
@@ -109,6 +109,7 @@ void start_run(const Job& job, const ContactLaw& law, Bed& bed, nlohmann::json& 
     cb.frame = [&fw](const Simulation& s) { fw.write(s); };
     cb.frame_every_s = job.output.frame_every_s;
   }
+  cb.progress = phase_progress(o, phase);
 }
 
 template <class Job>
@@ -193,8 +194,7 @@ ImpactJobRun run_impact_job(const ImpactJob& job, const ContactLaw& law, Bed bed
                             const DemJobOptions& o) {
   FrameWriter fw;
   ImpactCallbacks cb;
-  start_run(job, law, bed, summary, fw, cb, o);
-  cb.progress = phase_progress(o, "impact");
+  start_run(job, law, bed, summary, fw, cb, o, "impact");
   ImpactJobRun out;
   out.result = run_impact(bed, law, job.impact, cb);
   const ImpactResult& r = out.result;
@@ -220,8 +220,7 @@ IntrudeJobRun run_intrude_job(const IntrudeJob& job, const ContactLaw& law, Bed 
                               const DemJobOptions& o) {
   FrameWriter fw;
   IntrusionCallbacks cb;
-  start_run(job, law, bed, summary, fw, cb, o);
-  cb.progress = phase_progress(o, "intrude");
+  start_run(job, law, bed, summary, fw, cb, o, "intrude");
   IntrudeJobRun out;
   out.result = job.plate ? run_plate_intrusion(bed, law, job.plate_spec, cb) : run_disc_intrusion(bed, law, job.disc_spec, cb);
   const IntrusionResult& r = out.result;

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libcairo2-dev libopenmpi-dev openmpi-bin
   python3
+  python3-dev pybind11-dev python3-pytest python3-numpy python3-matplotlib  # the Python module drft (docs/python.md)
   lammps   # provides lmp: the LAMMPS bridge tests (docs/dem.md, "LAMMPS bridge"); they skip without it
   chromium nodejs
 )

@@ -35,3 +35,11 @@ if "$drft" map --help >/dev/null 2>&1 && [ -f data/configs/paper_map.json ]; the
   echo "  picture: $out/paper_map/map.png   table: $out/paper_map/map.csv   stats: $out/paper_map/map.json"
   echo "  explorer page (open in a browser, works offline): $out/paper_map/map.html"
 fi
+
+if [ -d "$DRFT_BUILD_DIR/python/drft" ]; then
+  echo
+  echo "== Python (docs/python.md) =="
+  PYTHONPATH="$DRFT_BUILD_DIR/python" /usr/bin/python3 -c \
+    "import drft; r = drft.run('data/configs/paper_example.json', medium='paper_fit'); print('  drft.run:', r)"
+  echo "  the one line: export PYTHONPATH=$DRFT_BUILD_DIR/python   (then: /usr/bin/python3 -c 'import drft')"
+fi

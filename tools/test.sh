@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Install dependencies, build, and run every test (ctest).
+# Install dependencies, build, and run every test (ctest: GoogleTest suites, scripts, the Python
+# module's pytest suites python_* when it is built).
 #   tools/test.sh              Release build in build/, full suite (MPI build included)
 #   tools/test.sh --sanitize   ASan + UBSan build in build-sanitize/, full suite, halt on the first
-#                              error (a test labelled sanitize_skip would be left out; none is today)
+#                              error (a test labelled sanitize_skip would be left out; none is today;
+#                              this build has no Python module, so the python_* tests are not registered)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/install-deps.sh"
@@ -11,7 +13,7 @@ mode="release"
 for a in "$@"; do
   case "$a" in
     --sanitize) mode="sanitize" ;;
-    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option $a" >&2; exit 2 ;;
   esac
 done

@@ -15,16 +15,12 @@
 #include "drft/common/units.hpp"
 #include "drft/solver/impact.hpp"
 #include "drft/solver/impact_config.hpp"
+#include "thread_cpu.hpp"
 
 namespace {
 using namespace drft;
 
-// CPU time of this thread [s]: robust against other processes sharing the cores.
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench::thread_cpu_seconds;
 
 ImpactSpec base_spec() {
   Json j = load_json_file(std::string(DRFT_SOURCE_DIR) + "/data/configs/paper_example.json");
