@@ -3,8 +3,9 @@
 # (docs/python.md). It links the same libraries as the CLI.
 file(GLOB DRFT_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_drft ${DRFT_PY_SOURCES})
-# drft_tools for the calibration pictures (calibrate_plots, the CLI's output layer, shared).
-target_link_libraries(_drft PRIVATE drft_tools drft_calibration drft_solver drft_dem drft_campaign drft_common)
+# Not the CLI (drft_tools: CLI11, MPI); the calibration pictures are their own output layer.
+target_link_libraries(_drft PRIVATE drft_calibration_plots drft_calibration drft_solver drft_dem drft_campaign
+                                    drft_common)
 set(DRFT_PY_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/drft)
 set_target_properties(_drft PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DRFT_PY_PACKAGE_DIR})
 
