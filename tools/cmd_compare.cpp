@@ -45,7 +45,7 @@ std::vector<double> distinct(const std::vector<CompareCell>& cells, double Compa
   for (const CompareCell& c : cells) {
     const double x = c.*field;
     bool seen = false;
-    for (double y : v) seen = seen || std::fabs(x - y) <= 1e-6 * std::max(1.0, std::fabs(y));
+    for (double y : v) seen = seen || same_axis_value(x, y);
     if (!seen) v.push_back(x);
   }
   if (sorted) std::sort(v.begin(), v.end());

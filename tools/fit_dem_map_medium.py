@@ -18,26 +18,19 @@ import datetime
 import json
 import math
 import os
-import subprocess
-import sys
 import tempfile
+
+import medium_search
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def run(cmd):
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if p.returncode != 0:
-        sys.exit("fit_dem_map_medium: command failed (%d): %s\n%s" % (p.returncode, " ".join(cmd), p.stderr))
-    return p.stdout
+    return medium_search.run(cmd, "fit_dem_map_medium")
 
 
 def medium_with(base, zeta0, lam):
-    m = json.loads(json.dumps(base))
-    m["name"] = "dem_map_fit"
-    m["alpha"]["zeta0_kgpm3"] = zeta0
-    m["lambda"] = lam
-    return m
+    return medium_search.medium_with(base, zeta0, lam, "dem_map_fit")
 
 
 def evaluate(args, base, zeta0, lam, work, log):
@@ -63,10 +56,6 @@ def key(r):
     return (r["agreeing"], -abs(math.log(ratio)) if ratio else -1e9)
 
 
-def logspace(lo, hi, n):
-    return [lo * (hi / lo) ** (k / (n - 1)) for k in range(n)]
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--drft", default=os.path.join(ROOT, "build", "drft"))
@@ -80,24 +69,13 @@ def main():
 
     base = json.load(open(args.base))
     n1 = 4 if args.quick else 9
-    zetas, lams = logspace(1e3, 1e6, n1), logspace(0.25, 16.0, n1)
+    zetas, lams = medium_search.logspace(1e3, 1e6, n1), medium_search.logspace(0.25, 16.0, n1)
     log = []
     with tempfile.TemporaryDirectory(prefix="drft-demfit-") as work:
         print("stage 1: %d x %d log grid, zeta0 in [1e3, 1e6] kg/m^3, lambda in [0.25, 16]" % (n1, n1))
-        for z in zetas:
-            for lam in lams:
-                evaluate(args, base, z, lam, work, log)
-        best = max(log, key=key)
-        step_z, step_l = (1e6 / 1e3) ** (1 / (n1 - 1)), (16 / 0.25) ** (1 / (n1 - 1))
-        for stage in range(2, 2 if args.quick else 4):
-            step_z, step_l = math.sqrt(step_z), math.sqrt(step_l)
-            z0, l0 = best["zeta0_kgpm3"], best["lambda"]
-            print("stage %d: 5 x 5 around zeta0 %.4g, lambda %.4g" % (stage, z0, l0))
-            for a in range(-2, 3):
-                for b in range(-2, 3):
-                    if a or b:
-                        evaluate(args, base, z0 * step_z ** (a / 2), l0 * step_l ** (b / 2), work, log)
-            best = max(log, key=key)
+        best = medium_search.grid_then_refine(lambda z, lam: evaluate(args, base, z, lam, work, log),
+                                              lambda rows: max(rows, key=key), zetas, lams,
+                                              0 if args.quick else 2, log)
     medium = medium_with(base, float("%.4g" % best["zeta0_kgpm3"]), float("%.4g" % best["lambda"]))
     medium["description"] = ("The base medium's shape with zeta0 and lambda fitted to the cells of the DEM map %s "
                              "(%s): a ceiling for the DRFT form, not a calibration (tools/fit_dem_map_medium.py)."

@@ -23,9 +23,9 @@ import datetime
 import json
 import math
 import os
-import subprocess
-import sys
 import tempfile
+
+import medium_search
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FR_MIN, FR_MAX, ANGLE_MIN, ANGLE_MAX = 3.553, 24.87, 20.0, 70.0
@@ -33,18 +33,11 @@ TARGET_RATIO = 0.336  # mean of the paper's 31.5 / 32.9 / 36.4 %, as a tie-break
 
 
 def medium_with(base, zeta0, lam):
-    m = json.loads(json.dumps(base))
-    m["name"] = "paper_fit"
-    m["alpha"]["zeta0_kgpm3"] = zeta0
-    m["lambda"] = lam
-    return m
+    return medium_search.medium_with(base, zeta0, lam, "paper_fit")
 
 
 def run(cmd):
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if p.returncode != 0:
-        sys.exit("fit_paper_medium: command failed (%d): %s\n%s" % (p.returncode, " ".join(cmd), p.stderr))
-    return p.stdout
+    return medium_search.run(cmd, "fit_paper_medium")
 
 
 def features(args, medium, work):
@@ -134,10 +127,6 @@ def fmt(v):
     return "none" if v is None else "%.2f" % v
 
 
-def logspace(lo, hi, n):
-    return [lo * (hi / lo) ** (k / (n - 1)) for k in range(n)]
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--drft", default=os.path.join(ROOT, "build", "drft"))
@@ -150,25 +139,13 @@ def main():
 
     base = json.load(open(os.path.join(ROOT, "data", "media", "generic_li2013.json")))
     n1 = 4 if args.quick else 8
-    zetas, lams = logspace(3e4, 1e6, n1), logspace(0.5, 16.0, n1)
+    zetas, lams = medium_search.logspace(3e4, 1e6, n1), medium_search.logspace(0.5, 16.0, n1)
     log = []
     with tempfile.TemporaryDirectory(prefix="drft-fit-") as work:
         print("stage 1: %d x %d log grid, zeta0 in [3e4, 1e6] kg/m^3, lambda in [0.5, 16]" % (n1, n1))
-        for z in zetas:
-            for lam in lams:
-                evaluate(args, base, z, lam, work, log)
-        best = min(log, key=lambda r: r["score"])
-        step_z, step_l = (1e6 / 3e4) ** (1 / (n1 - 1)), (16 / 0.5) ** (1 / (n1 - 1))
-        for stage in range(2, 2 if args.quick else 4):
-            step_z, step_l = math.sqrt(step_z), math.sqrt(step_l)
-            z0, l0 = best["zeta0_kgpm3"], best["lambda"]
-            print("stage %d: 5 x 5 around zeta0 %.4g, lambda %.4g" % (stage, z0, l0))
-            for a in range(-2, 3):
-                for b in range(-2, 3):
-                    if a == 0 and b == 0:
-                        continue
-                    evaluate(args, base, z0 * step_z ** (a / 2), l0 * step_l ** (b / 2), work, log)
-            best = min(log, key=lambda r: r["score"])
+        best = medium_search.grid_then_refine(lambda z, lam: evaluate(args, base, z, lam, work, log),
+                                              lambda rows: min(rows, key=lambda r: r["score"]),
+                                              zetas, lams, 0 if args.quick else 2, log)
     zeta0, lam = best["zeta0_kgpm3"], best["lambda"]
     zeta0, lam = float("%.4g" % zeta0), float("%.4g" % lam)
     medium = medium_with(base, zeta0, lam)

@@ -11,14 +11,6 @@ namespace drft::cli {
 
 namespace {
 
-std::string slurp_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, path + ": cannot read (is this a map output directory?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> f;
   std::size_t start = 0;
@@ -44,8 +36,16 @@ double number(const std::string& field, const std::string& path, std::size_t lin
 
 }  // namespace
 
+std::string read_map_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, path + ": cannot read (is this a map output directory?)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 std::vector<CsvCase> read_map_csv(const std::string& path) {
-  std::istringstream in(slurp_csv(path));
+  std::istringstream in(read_map_file(path));
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(path, path + ": empty file");
   const std::vector<std::string> head = split(line);

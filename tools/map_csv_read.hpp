@@ -15,6 +15,9 @@ struct CsvCase {
   double exit_froude = 0, exit_angle = 0;     // ricochets [-], [deg]; NaN when empty or absent
 };
 
+// The whole text of a file of a map output directory; ConfigError naming it when it cannot be read.
+std::string read_map_file(const std::string& path);
+
 // The cases of map.csv; ConfigError naming the file (and line) when it is missing or malformed.
 std::vector<CsvCase> read_map_csv(const std::string& path);
 

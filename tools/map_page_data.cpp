@@ -20,17 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, path + ": cannot read (is this a map output directory?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 nlohmann::json read_json(const std::string& path) {
   try {
-    return nlohmann::json::parse(slurp(path));
+    return nlohmann::json::parse(read_map_file(path));
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(path, path + ": not valid JSON: " + e.what());
   }

@@ -236,15 +236,14 @@ void write_trajectory_png(const std::string& path, const std::string& heading,
 
 void label_series(std::vector<TrajectorySeries>& series, const std::vector<std::string>& names,
                   const std::vector<std::string>& labels) {
-  const std::vector<TrajectorySeries> given = series;
+  std::vector<std::string> given;  // the labels before any change
+  for (const TrajectorySeries& t : series) given.push_back(t.label);
   for (std::size_t k = 0; k < series.size(); ++k) {
     if (!labels.empty()) {
       series[k].label = labels[k];
-      continue;
+    } else if (std::count(given.begin(), given.end(), given[k]) > 1) {
+      series[k].label = names[k] + ": " + given[k];
     }
-    const auto same = std::count_if(given.begin(), given.end(),
-                                    [&](const TrajectorySeries& t) { return t.label == given[k].label; });
-    if (same > 1) series[k].label = names[k] + ": " + given[k].label;
   }
 }
 

@@ -15,6 +15,7 @@
 #include "drft/common/units.hpp"
 #include "drft/solver/impact.hpp"
 #include "drft/solver/impact_config.hpp"
+#include "paper_example_spec.hpp"
 #include "thread_cpu.hpp"
 
 namespace {
@@ -22,11 +23,7 @@ using namespace drft;
 
 using bench::thread_cpu_seconds;
 
-ImpactSpec base_spec() {
-  Json j = load_json_file(std::string(DRFT_SOURCE_DIR) + "/data/configs/paper_example.json");
-  j["output"]["trajectory"] = false;
-  return read_impact_config(j, std::string(DRFT_SOURCE_DIR) + "/data/configs");
-}
+ImpactSpec base_spec() { return bench::paper_example_spec(); }
 
 // Corners, edges and the paper's example (Fr, angle in degrees).
 const std::vector<std::pair<double, double>> kCases = {

@@ -18,6 +18,7 @@
 #include "drft/common/units.hpp"
 #include "drft/solver/impact.hpp"
 #include "drft/solver/impact_config.hpp"
+#include "paper_example_spec.hpp"
 #include "thread_cpu.hpp"
 
 namespace {
@@ -25,11 +26,7 @@ using namespace drft;
 
 using bench::thread_cpu_seconds;
 
-ImpactSpec base_spec() {
-  Json j = load_json_file(std::string(DRFT_SOURCE_DIR) + "/data/configs/paper_example.json");
-  j["output"]["trajectory"] = false;
-  return read_impact_config(j, std::string(DRFT_SOURCE_DIR) + "/data/configs");
-}
+ImpactSpec base_spec() { return bench::paper_example_spec(); }
 
 void apply(ImpactSpec& s, const std::string& key, const std::string& v) {
   CvodeTuning& t = s.solver.cvode;

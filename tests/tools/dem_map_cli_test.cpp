@@ -14,26 +14,9 @@ namespace drft {
 namespace {
 
 std::string tiny_config(const std::string& dir, const nlohmann::json& changes = nlohmann::json::object()) {
-  const std::string data = std::string(DRFT_SOURCE_DIR) + "/tests/data/dem_map";
-  nlohmann::json c = nlohmann::json::parse(test::slurp(data + "/tiny_map.json"));
-  c["bed"]["config"] = data + "/tiny_bed.json";
-  c.merge_patch(changes);
-  return test::write_config(dir, c);
+  return test::tiny_dem_map_config(dir, changes);
 }
 
-std::vector<std::vector<std::string>> csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::stringstream in(text);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ls(line);
-    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    rows.push_back(f);
-  }
-  return rows;
-}
 
 TEST(DemMap, TinyMapWritesEveryOutputWithTheContractColumns) {
   const std::string dir = test::scratch_dir("dem_map_outputs");
@@ -46,7 +29,7 @@ TEST(DemMap, TinyMapWritesEveryOutputWithTheContractColumns) {
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "gravity_mps2,froude,angle_deg,speed_mps,outcome,max_depth_over_radius,end_time_scaled,steps,status,"
             "position,launch_x_m,exit_froude,exit_angle_deg,final_depth_over_radius,travel_over_radius");
-  const auto rows = csv(text);
+  const auto rows = test::csv_rows(text);
   ASSERT_EQ(rows.size(), 16u);  // 2 gravities x 2 angles x 2 Fr x 2 positions
   for (const auto& row : rows) {
     ASSERT_GE(row.size(), 11u);

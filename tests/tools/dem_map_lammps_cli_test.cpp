@@ -21,31 +21,14 @@ bool have_lammps() { return std::system("command -v lmp > /dev/null 2>&1") == 0;
 
 // Earth only, one angle, two Fr, one position: two decks on the 250-grain bed.
 std::string tiny_export_config(const std::string& dir, const nlohmann::json& changes = nlohmann::json::object()) {
-  const std::string data = std::string(DRFT_SOURCE_DIR) + "/tests/data/dem_map";
-  nlohmann::json c = nlohmann::json::parse(test::slurp(data + "/tiny_map.json"));
-  c["bed"]["config"] = data + "/tiny_bed.json";
-  c["gravity"] = {"earth"};
-  c["map"]["angle_deg"] = {{"min", 45}, {"max", 45}, {"count", 1}};
-  c["map"]["positions"]["count"] = 1;
-  c["freeze"] = {{"enabled", false}};
-  c["output"]["collapse_cases"] = nlohmann::json::array();
+  nlohmann::json c = {{"gravity", {"earth"}},
+                      {"map", {{"angle_deg", {{"min", 45}, {"max", 45}, {"count", 1}}}, {"positions", {{"count", 1}}}}},
+                      {"freeze", {{"enabled", false}}},
+                      {"output", {{"collapse_cases", nlohmann::json::array()}}}};
   c.merge_patch(changes);
-  return test::write_config(dir, c);
+  return test::tiny_dem_map_config(dir, c);
 }
 
-std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::stringstream in(text);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ls(line);
-    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    rows.push_back(f);
-  }
-  return rows;
-}
 
 std::vector<fs::path> deck_dirs(const std::string& root) {
   std::vector<fs::path> decks;
@@ -105,7 +88,7 @@ TEST(DemMapLammps, ACaseWithoutItsLammpsRunFailsAloneAndTheMapIsWritten) {
   ASSERT_EQ(test::run_drft("dem map " + tiny_export_config(dir) + " -o " + dir + "/lmp --export-lammps -q", dir).code, 0);
   const auto r = test::run_drft("dem classify-lammps " + dir + "/lmp -q", dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto rows = csv_rows(test::slurp(dir + "/lmp/map.csv"));
+  const auto rows = test::csv_rows(test::slurp(dir + "/lmp/map.csv"));
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& row : rows) {
     EXPECT_EQ(row[8].rfind("failed: ", 0), 0u) << row[8];
@@ -129,7 +112,7 @@ TEST(DemMapLammps, LammpsRunsJudgedAsAMapAgreeWithTheSingleDeckClassification) {
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "gravity_mps2,froude,angle_deg,speed_mps,outcome,max_depth_over_radius,end_time_scaled,steps,status,"
             "position,launch_x_m,exit_froude,exit_angle_deg,final_depth_over_radius,travel_over_radius");
-  const auto rows = csv_rows(text);
+  const auto rows = test::csv_rows(text);
   const std::vector<fs::path> decks = deck_dirs(dir + "/lmp");
   ASSERT_EQ(rows.size(), decks.size());
   for (std::size_t k = 0; k < decks.size(); ++k) {

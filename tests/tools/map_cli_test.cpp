@@ -16,21 +16,6 @@ namespace {
 using test::run_drft;
 using test::slurp;
 
-std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::string field;
-    std::istringstream ls(line);
-    while (std::getline(ls, field, ',')) f.push_back(field);
-    if (!line.empty() && line.back() == ',') f.push_back("");
-    rows.push_back(f);
-  }
-  return rows;
-}
 
 TEST(MapCli, CsvIsByteIdenticalForOneAndManyThreads) {
   const std::string dir = test::scratch_dir("threads");
@@ -53,7 +38,7 @@ TEST(MapCli, AFailedCaseIsReportedAndTheMapCompletes) {
   const auto r = run_drft("map " + cfg + " -o " + dir + "/out --threads 2 --no-pictures -q "
                           "--set 'map.debug.fail_cells=[[1,2,3]]'", dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto rows = csv_rows(slurp(dir + "/out/map.csv"));
+  const auto rows = test::csv_rows(slurp(dir + "/out/map.csv"));
   ASSERT_EQ(rows.size(), 40u);
   const std::size_t bad = (1 * 4 + 2) * 5 + 3;  // gravity 1, angle 2, Fr 3
   ASSERT_EQ(rows[bad].size(), 13u);
@@ -100,7 +85,7 @@ TEST(MapCli, MapJsonAgreesWithTheCsv) {
   const auto r = run_drft("map " + cfg + " -o " + dir + "/out --threads 2 --no-pictures", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("cross-gravity agreement"), std::string::npos) << r.out;
-  const auto rows = csv_rows(slurp(dir + "/out/map.csv"));
+  const auto rows = test::csv_rows(slurp(dir + "/out/map.csv"));
   std::map<std::string, int> earth, bennu;
   int same = 0;
   for (std::size_t k = 0; k < 48; ++k) {
@@ -146,7 +131,7 @@ TEST(MapCli, PictureIsADecodablePngWithTheOutcomeColours) {
   EXPECT_EQ(cairo_image_surface_get_height(png), layout.height);
   const std::map<std::string, Rgb> colour = {
       {"full_stop", {0, 0, 0}}, {"roll_out", {255, 140, 0}}, {"ricochet", {255, 255, 255}}, {"failed", {220, 20, 20}}};
-  const auto rows = csv_rows(slurp(dir + "/out/map.csv"));
+  const auto rows = test::csv_rows(slurp(dir + "/out/map.csv"));
   const MapGrid grid({9.81, 6.27e-5}, std::vector<double>(6), std::vector<double>(5));
   std::map<std::string, int> seen;
   for (std::size_t cell = 0; cell < rows.size(); ++cell) {
@@ -184,7 +169,7 @@ TEST(MapCli, AdaptiveMapMatchesTheFullMapWithTheSolver) {
                                  "--set map.refine.mode=adaptive --set map.refine.coarse_step=8", dir);
   ASSERT_EQ(full.code, 0) << full.err;
   ASSERT_EQ(adaptive.code, 0) << adaptive.err;
-  const auto a = csv_rows(slurp(dir + "/full/map.csv")), b = csv_rows(slurp(dir + "/adaptive/map.csv"));
+  const auto a = test::csv_rows(slurp(dir + "/full/map.csv")), b = test::csv_rows(slurp(dir + "/adaptive/map.csv"));
   ASSERT_EQ(a.size(), 41u * 41u);
   ASSERT_EQ(b.size(), a.size());
   std::size_t same = 0, solved = 0;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -59,6 +60,33 @@ inline std::string write_config(const std::string& dir, const nlohmann::json& co
   const std::string path = dir + "/config.json";
   std::ofstream(path) << config.dump(2);
   return path;
+}
+
+// tests/data/dem_map/tiny_map.json (its bed config made absolute) with `changes` merged (RFC 7386),
+// written to dir/config.json.
+inline std::string tiny_dem_map_config(const std::string& dir, const nlohmann::json& changes = nlohmann::json::object()) {
+  const std::string data = std::string(DRFT_SOURCE_DIR) + "/tests/data/dem_map";
+  nlohmann::json c = nlohmann::json::parse(slurp(data + "/tiny_map.json"));
+  c["bed"]["config"] = data + "/tiny_bed.json";
+  c.merge_patch(changes);
+  return write_config(dir, c);
+}
+
+// The rows of a map.csv text after its header, split at commas (a trailing empty field kept).
+inline std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::string field;
+    std::istringstream ls(line);
+    while (std::getline(ls, field, ',')) f.push_back(field);
+    if (!line.empty() && line.back() == ',') f.push_back("");
+    rows.push_back(f);
+  }
+  return rows;
 }
 
 inline std::size_t count_lines(const std::string& text) {

@@ -29,20 +29,6 @@ nlohmann::json page_data(const std::string& html) {
   return nlohmann::json::parse(html.substr(a + open.size(), b - a - open.size()));
 }
 
-std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::stringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ls(line);
-    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    if (line.back() == ',') f.push_back("");
-    rows.push_back(f);
-  }
-  return rows;
-}
 
 TEST(MapPage, ScriptSafeJsonEscapesEverythingThatCouldEndTheBlock) {
   const std::string hostile = "</script><script>alert(1)</script> & <!-- \xE2\x80\xA8 \xE2\x80\xA9";
@@ -113,7 +99,7 @@ TEST(MapPage, EmbeddedDataRoundTripsToMapCsv) {
   ASSERT_EQ(m["froude"].size(), 6u);
   ASSERT_EQ(m["angle_deg"].size(), 5u);
   ASSERT_EQ(m["gravities"].size(), 2u);
-  const auto rows = csv_rows(slurp(dir + "/out/map.csv"));
+  const auto rows = test::csv_rows(slurp(dir + "/out/map.csv"));
   ASSERT_EQ(rows.size(), 60u);
   const auto num = [](const std::string& s) { return s.empty() ? std::nan("") : std::stod(s); };
   const auto same = [](const nlohmann::json& j, double v) { return std::isnan(v) ? j.is_null() : j.get<double>() == v; };

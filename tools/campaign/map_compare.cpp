@@ -11,10 +11,9 @@ namespace drft {
 
 namespace {
 
-bool close(double a, double b) { return std::fabs(a - b) <= 1e-6 * std::max({1.0, std::fabs(a), std::fabs(b)}); }
-
 bool same_cell(const CompareCell& a, const CompareCell& b) {
-  return close(a.gravity_mps2, b.gravity_mps2) && close(a.froude, b.froude) && close(a.angle_deg, b.angle_deg);
+  return same_axis_value(a.gravity_mps2, b.gravity_mps2) && same_axis_value(a.froude, b.froude) &&
+         same_axis_value(a.angle_deg, b.angle_deg);
 }
 
 bool decided(CellCode c) { return c == CellCode::Ricochet || c == CellCode::RollOut || c == CellCode::FullStop; }
@@ -63,7 +62,7 @@ nlohmann::json summarise(const MapComparison& m, double g) {
   for (std::size_t k = 0; k < m.reference.size(); ++k) {
     const CompareCell& a = m.reference[k];
     const CompareCell& b = m.prediction[k];
-    if (g >= 0.0 && !close(a.gravity_mps2, g)) continue;
+    if (g >= 0.0 && !same_axis_value(a.gravity_mps2, g)) continue;
     ++cells;
     if (!decided(a.code)) {
       ++reference_apart[cell_code_name(a.code)];
@@ -102,6 +101,10 @@ nlohmann::json summarise(const MapComparison& m, double g) {
 }
 
 }  // namespace
+
+bool same_axis_value(double a, double b) {
+  return std::fabs(a - b) <= 1e-6 * std::max({1.0, std::fabs(a), std::fabs(b)});
+}
 
 std::vector<CompareCell> cells_from_cases(const std::vector<CompareCell>& cases) {
   std::vector<std::vector<const CompareCell*>> groups;
@@ -151,7 +154,7 @@ MapComparison compare_maps(const std::vector<CompareCell>& reference, const std:
   }
   std::vector<double> gravities;
   for (const CompareCell& c : m.reference) {
-    if (std::none_of(gravities.begin(), gravities.end(), [&](double g) { return close(g, c.gravity_mps2); })) {
+    if (std::none_of(gravities.begin(), gravities.end(), [&](double g) { return same_axis_value(g, c.gravity_mps2); })) {
       gravities.push_back(c.gravity_mps2);
     }
   }

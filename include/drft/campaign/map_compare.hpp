@@ -35,7 +35,10 @@ struct MapComparison {
   nlohmann::json summary;                           // counts, agreement, confusion, ratios (per gravity, all)
 };
 
-// Cells match when gravity, Fr and angle agree to 1e-6 relative. ConfigError when none does.
+// Whether two axis values (gravity, Fr or angle) are the same cell's: equal to 1e-6 relative.
+bool same_axis_value(double a, double b);
+
+// Cells match when gravity, Fr and angle agree to 1e-6 relative (same_axis_value). ConfigError when none does.
 MapComparison compare_maps(const std::vector<CompareCell>& reference, const std::vector<CompareCell>& prediction);
 
 }  // namespace drft
