@@ -3,8 +3,8 @@
 # (docs/python.md). It links the same libraries as the CLI.
 file(GLOB DRFT_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_drft ${DRFT_PY_SOURCES})
-# Not the CLI (drft_tools: CLI11, MPI); the calibration pictures are their own output layer.
-target_link_libraries(_drft PRIVATE drft_calibration_plots drft_calibration drft_solver drft_dem drft_campaign
+# Not the CLI (drft_tools: CLI11, MPI); the pictures are their own output layer (drft_plots).
+target_link_libraries(_drft PRIVATE drft_plots drft_calibration drft_solver drft_dem drft_campaign
                                     drft_common)
 set(DRFT_PY_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/drft)
 set_target_properties(_drft PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DRFT_PY_PACKAGE_DIR})

@@ -6,6 +6,7 @@ import os
 from . import _drft
 from ._config import as_doc, override_lists
 from ._medium import Medium
+from ._progress import progress_callback
 
 
 class CalibrationResult:
@@ -38,14 +39,20 @@ def calibrate(config, work=None, medium_out=None, threads=None, resume=False, pr
     medium_out  the medium file to write (None: WORK/medium.json)
     threads     plate runs in parallel (None: all cores)
     resume      reuse the beds and plate runs already in WORK with the same settings
-    progress    a callable progress(done, total) (weights of the finished plate runs) about every 0.1 s
+    progress    True: a progress line on sys.stderr; a callable progress(done, total) (weights of the finished
+                plate runs) about every 0.1 s
     set, unset, **overrides   as for drft.run
 
     Runs in the library without the GIL; Ctrl-C raises KeyboardInterrupt within a second (finished runs
     stay in WORK/runs for resume=True). The same functions as `drft calibrate`, so the same files.
     """
     sets, unsets = override_lists(overrides, set, unset)
-    medium_path, work_dir = _drft.calibrate(as_doc(config), sets, unsets, os.fspath(work) if work else "",
-                                            os.fspath(medium_out) if medium_out else "", int(threads or 0),
-                                            bool(resume), progress)
+    callback, line = progress_callback(progress, "calibrate")
+    try:
+        medium_path, work_dir = _drft.calibrate(as_doc(config), sets, unsets, os.fspath(work) if work else "",
+                                                os.fspath(medium_out) if medium_out else "", int(threads or 0),
+                                                bool(resume), callback)
+    finally:
+        if line:
+            line.finish()
     return CalibrationResult(medium_path, work_dir)

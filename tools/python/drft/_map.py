@@ -8,6 +8,7 @@ import numpy as np
 
 from . import _drft
 from ._config import as_doc, override_lists
+from ._progress import progress_callback
 
 CODE_NAMES = ("ricochet", "roll_out", "full_stop", "unresolved", "failed", "mixed")
 # The colours of map.png (tools/map_render.cpp): ricochet white, roll-out orange, full-stop black,
@@ -111,7 +112,7 @@ def map(config, threads=None, progress=False, out=None, resume=False, force=Fals
     config     a dict, a JSON file path or a drft.Config (a `drft map` config: map.froude,
                map.angle_deg {min, max, count}, or map.axes; gravity a name, number or list)
     threads    worker threads (None: all cores)
-    progress   True: the CLI's progress line on stderr; a callable: progress(done, total) about every
+    progress   True: a progress line on sys.stderr (a notebook shows it); a callable: progress(done, total) about every
                0.1 s on the calling thread
     out        a directory for map.checkpoint (while running), map.csv and map.json (None: no files)
     resume     continue from out/map.checkpoint left by an interrupted map
@@ -122,7 +123,11 @@ def map(config, threads=None, progress=False, out=None, resume=False, force=Fals
     case and resume=True finishes the map. Raises ConfigError for a bad config.
     """
     sets, unsets = override_lists(overrides, set, unset)
-    callback = progress if callable(progress) else None
-    run = _drft.run_map(as_doc(config), sets, unsets, int(threads or 0), os.fspath(out) if out else "",
-                        bool(resume), bool(force), progress is True, callback)
+    callback, line = progress_callback(progress, "map")
+    try:
+        run = _drft.run_map(as_doc(config), sets, unsets, int(threads or 0), os.fspath(out) if out else "",
+                            bool(resume), bool(force), callback)
+    finally:
+        if line:
+            line.finish()
     return MapResult(run)

@@ -30,6 +30,7 @@ void bind_medium(py::module_& m);
 void bind_impact(py::module_& m);
 void bind_map(py::module_& m);
 void bind_dem(py::module_& m);
+void bind_dem_map(py::module_& m);
 void bind_calibrate(py::module_& m);
 
 }  // namespace drft::python

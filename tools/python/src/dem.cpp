@@ -3,48 +3,16 @@
 // cancel_watch.hpp); the result is the summary (JSON text) and the directory of the job's files.
 #include "bindings.hpp"
 
-#include <mutex>
-
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
 #include "cancel_watch.hpp"
+#include "phase_progress.hpp"
 #include "drft/dem/dem_jobs.hpp"
 
 namespace drft::python {
 
 namespace {
-
-using PhaseCallback = std::function<void(const std::string&, double, double)>;
-
-// The latest progress of a DEM job, handed from the worker to the watching thread.
-class PhaseProgress {
- public:
-  void update(const char* phase, double done, double total) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    phase_ = phase;
-    done_ = done;
-    total_ = total;
-  }
-  void report(const PhaseCallback& callback) {
-    if (!callback) return;
-    std::string phase;
-    double done = 0, total = 0;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (phase_.empty()) return;
-      phase = phase_;
-      done = done_;
-      total = total_;
-    }
-    callback(phase, done, total);
-  }
-
- private:
-  std::mutex mutex_;
-  std::string phase_;
-  double done_ = 0, total_ = 0;
-};
 
 struct DemArgs {
   std::vector<std::string> sets, unsets;

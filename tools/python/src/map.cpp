@@ -13,7 +13,6 @@
 #include <pybind11/stl.h>
 
 #include "cancel_watch.hpp"
-#include "drft/common/progress.hpp"
 #include "drft/solver/map_job.hpp"
 #include "drft/solver/map_output.hpp"
 
@@ -34,34 +33,24 @@ struct MapArgs {
   std::vector<std::string> sets, unsets;
   std::size_t threads = 0;
   std::string out_dir;
-  bool resume = false, force = false, progress_bar = false;
+  bool resume = false, force = false;
   std::function<void(std::size_t, std::size_t)> progress;  // (cases finished, cases to solve)
 };
 
 // The progress of a running map, read by the watching thread.
 struct MapProgress {
   std::atomic<std::size_t> done{0}, total{0};
-  std::unique_ptr<Progress> bar;  // the CLI's progress line on stderr
-  bool bar_enabled = false;
-  void start(const std::string& label, std::size_t n) {
-    total += n;
-    if (bar) bar->finish();
-    bar = std::make_unique<Progress>(label, n, bar_enabled);
-  }
-  void advance() {
-    ++done;
-    if (bar) bar->advance();
-  }
+  void start(std::size_t n) { total += n; }
+  void advance() { ++done; }
 };
 
 std::unique_ptr<MapRun> solve_map(const ConfigDoc& doc, const MapArgs& a) {
   const MapSpec spec = read_map_config(with_overrides(doc, a.sets, a.unsets), doc.dir, a.force);
   MapProgress progress;
-  progress.bar_enabled = a.progress_bar;
   MapJobOptions options;
   options.out_dir = a.out_dir;
   options.resume = a.resume;
-  options.batch_started = [&progress](const std::string& label, std::size_t n) { progress.start(label, n); };
+  options.batch_started = [&progress](const std::string&, std::size_t n) { progress.start(n); };
   options.case_finished = [&progress] { progress.advance(); };
   MapRun* target = nullptr;  // set once the job (and so the grid) exists, before any row
   options.row_seen = [&target](const MapCase& c, const MapRow& row) {
@@ -79,7 +68,6 @@ std::unique_ptr<MapRun> solve_map(const ConfigDoc& doc, const MapArgs& a) {
       [&](const CancelToken* cancel) {
         ThreadRunner runner(factory, run->info.threads, cancel);
         run->result = job.solve(runner);
-        if (progress.bar) progress.bar->finish();
       },
       [&] {
         if (a.progress) a.progress(progress.done.load(), progress.total.load());
@@ -144,13 +132,12 @@ void bind_map(py::module_& m) {
   m.def(
       "run_map",
       [](const ConfigDoc& doc, std::vector<std::string> sets, std::vector<std::string> unsets, std::size_t threads,
-         std::string out_dir, bool resume, bool force, bool progress_bar,
-         std::function<void(std::size_t, std::size_t)> progress) {
+         std::string out_dir, bool resume, bool force, std::function<void(std::size_t, std::size_t)> progress) {
         return solve_map(doc, MapArgs{std::move(sets), std::move(unsets), threads, std::move(out_dir), resume, force,
-                                      progress_bar, std::move(progress)});
+                                      std::move(progress)});
       },
       py::arg("config"), py::arg("sets"), py::arg("unsets"), py::arg("threads"), py::arg("out_dir"),
-      py::arg("resume"), py::arg("force"), py::arg("progress_bar"), py::arg("progress"),
+      py::arg("resume"), py::arg("force"), py::arg("progress"),
       "Read the config as `drft map` does and solve the map (use drft.map).");
 }
 

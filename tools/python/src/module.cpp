@@ -10,5 +10,6 @@ PYBIND11_MODULE(_drft, m) {
   drft::python::bind_impact(m);
   drft::python::bind_map(m);
   drft::python::bind_dem(m);
+  drft::python::bind_dem_map(m);
   drft::python::bind_calibrate(m);
 }
