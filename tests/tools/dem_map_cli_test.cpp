@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "map_cli_util.hpp"
 #include "subprocess_util.hpp"
@@ -103,6 +104,29 @@ TEST(DemMap, KilledRunFinishesWithResumeAndMatchesACleanRun) {
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(test::slurp(out + "/map.csv"), test::slurp(dir + "/clean/map.csv"));
   EXPECT_EQ(nlohmann::json::parse(test::slurp(out + "/map.json"))["counts"]["solved_this_run"].get<std::size_t>(), 0u);
+}
+
+// After a killed MPI run some finished cases are only in a rank's own checkpoint: --resume reads
+// them (and the finished map drops the rank file), so no case runs again.
+TEST(DemMap, ResumeReadsTheRanksCheckpoints) {
+  const std::string dir = test::scratch_dir("dem_map_rank_resume");
+  const std::string cfg = tiny_config(dir);
+  const std::string out = dir + "/out";
+  ASSERT_EQ(test::run_drft("dem map " + cfg + " -o " + out + " --threads 2 -q --no-pictures", dir).code, 0);
+  const std::string clean = test::slurp(out + "/map.csv");
+  std::istringstream lines(test::slurp(out + "/map.checkpoint"));
+  std::string header, line, own, rank;
+  std::getline(lines, header);
+  for (int k = 0; std::getline(lines, line); ++k) (k % 2 ? rank : own) += line + "\n";
+  std::ofstream(out + "/map.checkpoint") << header << "\n" << own;
+  std::ofstream(out + "/map.checkpoint.rank1") << header << "\n" << rank;
+  std::filesystem::remove(out + "/map.csv");
+  const auto r = test::run_drft("dem map " + cfg + " -o " + out + " --threads 2 --resume -q --no-pictures", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(out + "/map.json"))["counts"]["solved_this_run"].get<std::size_t>(), 0u);
+  EXPECT_EQ(test::slurp(out + "/map.csv"), clean);
+  EXPECT_FALSE(std::filesystem::exists(out + "/map.checkpoint.rank1"));
+  EXPECT_EQ(test::checkpoint_rows(out + "/map.checkpoint"), 16u);
 }
 
 // The same config named from another directory (a relative bed path inside it) resumes the same map.
