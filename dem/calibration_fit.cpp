@@ -2,6 +2,7 @@
 // alpha estimator, the inertial number and the lambda fit (calibration.hpp).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "drft/dem/calibration.hpp"
 
@@ -170,6 +171,31 @@ LambdaFit fit_lambda(const std::vector<LambdaRun>& runs, double rho) {
   f.lambda_se = f.lambda_rho_se_kgpm3 / rho;
   f.valid = true;
   return f;
+}
+
+ReplicaMean combine_replicas(const std::vector<double>& values, const std::vector<double>& se) {
+  ReplicaMean m;
+  m.n = static_cast<int>(values.size());
+  if (m.n == 0) {
+    m.mean = m.sd = m.se_fits = m.se_spread = m.se = std::numeric_limits<double>::quiet_NaN();
+    return m;
+  }
+  double sum = 0.0, var_fits = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    sum += values[i];
+    const double s = i < se.size() ? se[i] : 0.0;
+    var_fits += s * s;
+  }
+  m.mean = sum / m.n;
+  m.se_fits = m.n == 1 ? std::fabs(se.empty() ? 0.0 : se[0]) : std::sqrt(var_fits) / m.n;
+  if (m.n >= 2) {
+    double ss = 0.0;
+    for (double v : values) ss += (v - m.mean) * (v - m.mean);
+    m.sd = std::sqrt(ss / (m.n - 1));
+    m.se_spread = m.sd / std::sqrt(static_cast<double>(m.n));
+  }
+  m.se = std::max(m.se_fits, m.se_spread);
+  return m;
 }
 
 }  // namespace drft::dem::calib

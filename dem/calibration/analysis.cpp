@@ -55,9 +55,11 @@ json fourier_json(const calib::FourierFit& f) {
           {"residual_x_kgpm3", f.residual_x}};
 }
 
-const RunAnalysis* find_run(const std::vector<RunAnalysis>& runs, const std::string& group, double b, double g) {
+// The run of `group` at (b, g) [deg] on the main bed (replica 0) or on replica bed `replica`.
+const RunAnalysis* find_run(const std::vector<RunAnalysis>& runs, const std::string& group, double b, double g,
+                            int replica = 0) {
   for (const auto& r : runs) {
-    if (r.run->spec.group == group && std::fabs(r.run->spec.beta_deg - b) < 1e-9 &&
+    if (r.run->spec.group == group && r.run->spec.replica == replica && std::fabs(r.run->spec.beta_deg - b) < 1e-9 &&
         std::fabs(r.run->spec.gamma_deg - g) < 1e-9) {
       return &r;
     }
@@ -114,15 +116,23 @@ BedStats bed_stats(const dem::Bed& bed) {
 }
 
 Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& results, const BedStats& main,
-                    const BedStats* wide, const BedStats* gbed, double wall_seconds) {
+                    const BedStats* wide, const BedStats* gbed, double wall_seconds,
+                    const std::vector<BedStats>& replicas) {
   Calibration c;
   const double L = spec.plate.length_m;
+  const int n_beds = 1 + static_cast<int>(replicas.size());
+  double rho_beds = main.bulk_density_kgpm3;  // the medium's bulk density: the mean over the beds
+  for (const auto& b : replicas) rho_beds += b.bulk_density_kgpm3;
+  rho_beds /= n_beds;
   // --- per run -----------------------------------------------------------
   for (const auto& r : results) {
     RunAnalysis a;
     a.run = &r;
+    const bool replica = r.spec.bed == BedKind::Replica && r.spec.replica >= 1 &&
+                         static_cast<std::size_t>(r.spec.replica) <= replicas.size();
     const BedStats& b = r.spec.bed == BedKind::Wide && wide ? *wide
-                        : r.spec.bed == BedKind::Gravity && gbed ? *gbed : main;
+                        : r.spec.bed == BedKind::Gravity && gbed ? *gbed
+                        : replica ? replicas[r.spec.replica - 1] : main;
     a.gravity_mps2 = b.gravity_mps2;
     a.alpha = calib::fit_plate_alpha(r.samples, L, r.spec.window, r.spec.constant_depth);
     const double zlo = r.spec.constant_depth ? a.alpha.mean_depth_m : a.alpha.depth_lo_m;
@@ -132,17 +142,35 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
                                              b.gravity_mps2, a.alpha.mean_depth_m);
     c.runs.push_back(a);
   }
-  // --- table and Fourier fits ---------------------------------------------
+  // --- table (the mean over the beds) and Fourier fits --------------------
+  json replica_points = json::array();
   for (const auto& a : c.runs) {
-    if (a.run->spec.group != "grid" || !a.alpha.valid) continue;
+    if (a.run->spec.group != "grid" || a.run->spec.replica != 0) continue;
+    std::vector<double> x, z, sx, sz;
+    for (int k = 0; k < n_beds; ++k) {
+      const RunAnalysis* r = find_run(c.runs, "grid", a.run->spec.beta_deg, a.run->spec.gamma_deg, k);
+      if (r == nullptr || !r->alpha.valid) continue;
+      x.push_back(r->alpha.alpha_x_npm3 / r->gravity_mps2);
+      z.push_back(r->alpha.alpha_z_npm3 / r->gravity_mps2);
+      sx.push_back(r->alpha.se_x_npm3 / r->gravity_mps2);
+      sz.push_back(r->alpha.se_z_npm3 / r->gravity_mps2);
+    }
+    if (z.empty()) continue;
+    const calib::ReplicaMean mx = calib::combine_replicas(x, sx), mz = calib::combine_replicas(z, sz);
     calib::AlphaPoint p;
     p.beta_rad = deg_to_rad(a.run->spec.beta_deg);
     p.gamma_rad = deg_to_rad(a.run->spec.gamma_deg);
-    p.alpha0_x = a.alpha.alpha_x_npm3 / a.gravity_mps2;
-    p.alpha0_z = a.alpha.alpha_z_npm3 / a.gravity_mps2;
+    p.alpha0_x = mx.mean;
+    p.alpha0_z = mz.mean;
     c.table.push_back(p);
-    c.table_se_x.push_back(a.alpha.se_x_npm3 / a.gravity_mps2);
-    c.table_se_z.push_back(a.alpha.se_z_npm3 / a.gravity_mps2);
+    c.table_se_x.push_back(mx.se);
+    c.table_se_z.push_back(mz.se);
+    if (n_beds > 1) {
+      replica_points.push_back({{"beta_deg", a.run->spec.beta_deg}, {"gamma_deg", a.run->spec.gamma_deg},
+                                {"beds", mz.n}, {"alpha0_z_kgpm3", z}, {"alpha0_x_kgpm3", x},
+                                {"se_z_fits", num(mz.se_fits)}, {"se_z_spread", num(mz.se_spread)},
+                                {"se_x_fits", num(mx.se_fits)}, {"se_x_spread", num(mx.se_spread)}});
+    }
   }
   c.generic = calib::fit_fourier(c.table, false);
   if (spec.fourier_full) {
@@ -228,37 +256,50 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
   }
   c.checks = checks;
 
-  // --- lambda ---------------------------------------------------------------
+  // --- lambda (the runs of every bed, each against its own bed's quasi-static line) ---
   json lam = json::object();
+  std::vector<double> lambda_per_bed, lambda_se_per_bed;
   if (spec.lambda.enabled && qs && qs->alpha.valid) {
     const double R = spec.lambda.radius_m > 0.0 ? spec.lambda.radius_m : 0.5 * L;
-    for (const auto& a : c.runs) {
-      if (a.run->spec.group != "lambda") continue;
-      std::vector<double> excess;
-      const calib::PlateWindow& w = a.run->spec.window;
-      for (const auto& s : a.run->samples) {
-        if (w.speed_mps * s.t_s < w.skip_travel_m || s.depth_m < w.depth_lo_m || s.depth_m > w.depth_hi_m) continue;
-        // Upward force per length minus the quasi-static line (slope alpha fixed, with its intercept).
-        const double f_up = -s.fz_npm / L;
-        const double f_qs = -(qs->alpha.fz.intercept + qs->alpha.fz.slope * s.depth_m);
-        excess.push_back(f_up - f_qs);
+    for (int k = 0; k < n_beds; ++k) {
+      const RunAnalysis* bed_qs = find_run(c.runs, "grid", 0.0, 90.0, k);
+      if (bed_qs == nullptr || !bed_qs->alpha.valid) continue;
+      std::vector<calib::LambdaRun> bed_runs;
+      for (const auto& a : c.runs) {
+        if (a.run->spec.group != "lambda" || a.run->spec.replica != k) continue;
+        std::vector<double> excess;
+        const calib::PlateWindow& w = a.run->spec.window;
+        for (const auto& s : a.run->samples) {
+          if (w.speed_mps * s.t_s < w.skip_travel_m || s.depth_m < w.depth_lo_m || s.depth_m > w.depth_hi_m) continue;
+          // Upward force per length minus the quasi-static line (slope alpha fixed, with its intercept).
+          const double f_up = -s.fz_npm / L;
+          const double f_qs = -(bed_qs->alpha.fz.intercept + bed_qs->alpha.fz.slope * s.depth_m);
+          excess.push_back(f_up - f_qs);
+        }
+        const calib::MeanFit m = calib::fit_mean(excess);
+        if (!m.valid) continue;
+        calib::LambdaRun lr;
+        lr.speed_mps = a.run->spec.plate.speed_mps;
+        lr.froude = lr.speed_mps / std::sqrt(main.gravity_mps2 * R);
+        lr.excess_npm2 = m.mean;
+        lr.excess_se_npm2 = m.se;
+        bed_runs.push_back(lr);
       }
-      const calib::MeanFit m = calib::fit_mean(excess);
-      if (!m.valid) continue;
-      calib::LambdaRun lr;
-      lr.speed_mps = a.run->spec.plate.speed_mps;
-      lr.froude = lr.speed_mps / std::sqrt(main.gravity_mps2 * R);
-      lr.excess_npm2 = m.mean;
-      lr.excess_se_npm2 = m.se;
-      c.lambda_runs.push_back(lr);
+      const double bed_rho = k == 0 ? main.bulk_density_kgpm3 : replicas[k - 1].bulk_density_kgpm3;
+      const calib::LambdaFit bed_fit = calib::fit_lambda(bed_runs, bed_rho);
+      if (bed_fit.valid) {
+        lambda_per_bed.push_back(bed_fit.lambda);
+        lambda_se_per_bed.push_back(bed_fit.lambda_se);
+      }
+      c.lambda_runs.insert(c.lambda_runs.end(), bed_runs.begin(), bed_runs.end());
     }
-    c.lambda = calib::fit_lambda(c.lambda_runs, main.bulk_density_kgpm3);
+    c.lambda = calib::fit_lambda(c.lambda_runs, rho_beds);
     json runs = json::array();
     for (std::size_t i = 0; i < c.lambda_runs.size(); ++i) {
       const auto& lr = c.lambda_runs[i];
       runs.push_back({{"froude", lr.froude}, {"speed_mps", lr.speed_mps}, {"excess_npm2", num(lr.excess_npm2)},
                       {"excess_se_npm2", num(lr.excess_se_npm2)},
-                      {"rho_v2_npm2", main.bulk_density_kgpm3 * lr.speed_mps * lr.speed_mps},
+                      {"rho_v2_npm2", rho_beds * lr.speed_mps * lr.speed_mps},
                       {"lambda", num(c.lambda.per_run_lambda[i])}});
     }
     lam = {{"method", "design §7.3 (a): horizontal plate (beta 0, gamma 90) at constant speed; "
@@ -271,6 +312,55 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
            {"r2", num(c.lambda.r2)},
            {"reduced_chi2", num(c.lambda.reduced_chi2)},
            {"runs", runs}};
+  }
+
+  // --- replicas: per-bed zeta0 and lambda, and the spreads ----------------------------
+  json replica_json = nullptr;
+  if (n_beds > 1) {
+    std::vector<double> zeta0s, zeta0_ses;
+    json beds = json::array();
+    for (int k = 0; k < n_beds; ++k) {
+      std::vector<calib::AlphaPoint> table;
+      for (const auto& a : c.runs) {
+        if (a.run->spec.group != "grid" || a.run->spec.replica != k || !a.alpha.valid) continue;
+        table.push_back({deg_to_rad(a.run->spec.beta_deg), deg_to_rad(a.run->spec.gamma_deg),
+                         a.alpha.alpha_x_npm3 / a.gravity_mps2, a.alpha.alpha_z_npm3 / a.gravity_mps2});
+      }
+      const BedStats& b = k == 0 ? main : replicas[k - 1];
+      json bed = {{"seed", k == 0 ? spec.bed.deposit.seed : spec.replica_seeds[k - 1]},
+                  {"packing_fraction", b.packing_fraction}, {"bulk_density_kgpm3", b.bulk_density_kgpm3},
+                  {"grid_points", table.size()}};
+      try {
+        const calib::FourierFit f = calib::fit_fourier(table, false);
+        zeta0s.push_back(f.zeta0_kgpm3);
+        zeta0_ses.push_back(f.zeta0_se_kgpm3);
+        bed["zeta0_kgpm3"] = num(f.zeta0_kgpm3);
+        bed["zeta0_se_kgpm3"] = num(f.zeta0_se_kgpm3);
+      } catch (const NumericsError&) {
+        bed["zeta0_kgpm3"] = nullptr;  // too few valid points on this bed
+      }
+      beds.push_back(bed);
+    }
+    const calib::ReplicaMean z = calib::combine_replicas(zeta0s, zeta0_ses);
+    const calib::ReplicaMean l = calib::combine_replicas(lambda_per_bed, lambda_se_per_bed);
+    auto mean_json = [](const calib::ReplicaMean& m) {
+      return json{{"mean", num(m.mean)}, {"sd", num(m.sd)}, {"se_fits", num(m.se_fits)},
+                  {"se_spread", num(m.se_spread)}, {"beds", m.n}};
+    };
+    replica_json = {{"beds", beds},
+                    {"zeta0_kgpm3", mean_json(z)},
+                    {"lambda", mean_json(l)},
+                    {"lambda_per_bed", lambda_per_bed},
+                    {"points", replica_points},
+                    {"method", "the grid and lambda runs repeated on independently settled beds (replicas.seeds); the "
+                               "table is the mean per grid point with the larger of the fits' and the spread's standard "
+                               "error; zeta0 and lambda per bed show the bed-to-bed spread (docs/calibration.md)"}};
+    // The medium's uncertainty includes the spread between beds.
+    c.generic.zeta0_se_kgpm3 = std::max(c.generic.zeta0_se_kgpm3, z.se_spread);
+    if (c.lambda.valid) {
+      c.lambda.lambda_se = std::max(c.lambda.lambda_se, l.se_spread);
+      lam["lambda_se"] = num(c.lambda.lambda_se);
+    }
   }
 
   // --- media ------------------------------------------------------------------
@@ -294,7 +384,7 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
       {"grid", spec.resolved["grid"]},
       {"zeta0_kgpm3", num(zeta0)},
       {"zeta0_se_kgpm3", num(c.generic.zeta0_se_kgpm3)},
-      {"zeta0_over_rho_g", num(zeta0 / main.bulk_density_kgpm3)},
+      {"zeta0_over_rho_g", num(zeta0 / rho_beds)},
       {"alpha_z_0_90_measured_npm3", num(c.alpha_z_0_90_npm3)},
       {"alpha_z_0_90_measured_se_npm3", num(c.alpha_z_0_90_se_npm3)},
       {"coefficients_with_se", coeffs},
@@ -319,14 +409,15 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
                       {"mass_per_length_kgpm", mp},
                       {"mass_convention", to_string(convention)},
                       {"pi_q", num(zeta0 * Rp * Rp / mp)},
-                      {"pi_i", num(lambda_value * main.bulk_density_kgpm3 * Rp * Rp / mp)}}},
+                      {"pi_i", num(lambda_value * rho_beds * Rp * Rp / mp)}}},
       {"wall_seconds", wall_seconds},
       {"metadata", run_metadata()}};
+  if (n_beds > 1) prov["replicas"] = replica_json;  // absent for one bed (media made before replicas)
 
   c.medium.name = spec.name;
   c.medium.alpha = AlphaModel::fourier(zeta0, to_coefficients(c.generic));
   c.medium.lambda = lambda_value;
-  c.medium.bulk_density_kgpm3 = main.bulk_density_kgpm3;
+  c.medium.bulk_density_kgpm3 = rho_beds;
   c.medium.projectile_convention = convention;
   c.medium.provenance = prov;
 
@@ -347,7 +438,7 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
       c.table_medium.name = spec.name + "_table";
       c.table_medium.alpha = AlphaModel::table(t);
       c.table_medium.lambda = lambda_value;
-      c.table_medium.bulk_density_kgpm3 = main.bulk_density_kgpm3;
+      c.table_medium.bulk_density_kgpm3 = rho_beds;
       c.table_medium.projectile_convention = convention;
       json tp = prov;
       tp["alpha_model"] = "raw measured alpha0 table (bilinear), same runs as the Fourier medium";
@@ -394,13 +485,14 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
               {"bed", prov["bed"]},
               {"alpha_z_0_90_npm3", num(c.alpha_z_0_90_npm3)},
               {"alpha_z_0_90_se_npm3", num(c.alpha_z_0_90_se_npm3)},
-              {"bulk_density_kgpm3", main.bulk_density_kgpm3},
+              {"bulk_density_kgpm3", rho_beds},
               {"fourier_generic", fourier_json(c.generic)},
               {"lambda", lam},
               {"checks", checks},
               {"runs", runs},
               {"wall_seconds", wall_seconds},
               {"metadata", run_metadata()}};
+  if (n_beds > 1) cal["replicas"] = replica_json;
   if (c.has_full) cal["fourier_full"] = fourier_json(c.full);
   else if (spec.fourier_full) cal["fourier_full"] = "not determined by this grid (rank deficient)";
   if (wide) cal["wide_bed"] = {{"grains", wide->grains}, {"width_m", wide->width_m}, {"depth_m", wide->depth_m}};

@@ -83,6 +83,30 @@ dem::Bed main_bed(const CalibrationSpec& spec, const dem::ContactLaw& law, const
   return bed;
 }
 
+// The replica beds: the main deposit with another seed each, settled the same way.
+std::vector<dem::Bed> replica_beds(const CalibrationSpec& spec, const dem::ContactLaw& law, const JobOptions& o) {
+  std::vector<dem::Bed> out;
+  for (const std::uint64_t seed : spec.replica_seeds) {
+    const std::string label = "replica s" + std::to_string(seed);
+    const std::string stem = o.work_dir + "/bed_replica_s" + std::to_string(seed);
+    json config = spec.bed_config;
+    config["seed"] = seed;
+    const json key = {{"bed", config}};
+    dem::Bed bed;
+    if (load_cached_bed(stem, key, o.resume, bed)) {
+      note(o, label + " bed: reusing " + stem + ".bed");
+    } else {
+      dem::DepositSpec d = spec.bed.deposit;
+      d.seed = seed;
+      bed = build_deposit(d, law, o, label);
+      bed.info["contact"] = dem::to_json(spec.bed.contact);
+      store_bed(stem, key, bed);
+    }
+    out.push_back(std::move(bed));
+  }
+  return out;
+}
+
 // The wall check's bed: the main deposit made wider (and with more grains) by wall_width_factor.
 std::unique_ptr<dem::Bed> wide_bed(const CalibrationSpec& spec, const dem::ContactLaw& law, const JobOptions& o) {
   if (!spec.wall_check) return nullptr;
@@ -157,8 +181,11 @@ JobResult run_calibration_job(const CalibrationSpec& spec, const JobOptions& o) 
   const dem::Bed main = main_bed(spec, law, o);
   const std::unique_ptr<dem::Bed> wide = wide_bed(spec, law, o);
   const std::unique_ptr<dem::Bed> gbed = gravity_bed(spec, main, law, o);
+  const std::vector<dem::Bed> replicas = replica_beds(spec, law, o);
+  CalibrationBeds beds{&main, wide.get(), gbed.get(), {}};
+  for (const auto& b : replicas) beds.replicas.push_back(&b);
 
-  const std::vector<RunSpec> specs = plan_all_runs(spec, main, wide.get(), gbed.get(), law);
+  const std::vector<RunSpec> specs = plan_all_runs(spec, beds, law);
   double total_steps = 0.0;
   for (const auto& s : specs) total_steps += s.estimated_steps;
   char buf[200];
@@ -166,7 +193,6 @@ JobResult run_calibration_job(const CalibrationSpec& spec, const JobOptions& o) 
                 specs.size(), total_steps * 1e-6, main.grains.size(), out.threads);
   note(o, buf);
   if (o.runs_started) o.runs_started(specs.size());
-  const dem::Bed* beds[3] = {&main, wide.get(), gbed.get()};
   out.results = run_all(specs, beds, law, out.threads, o.resume, work + "/runs", o.run_done, o.cancel);
 
   out.main_bed = bed_stats(main);
@@ -174,7 +200,10 @@ JobResult run_calibration_job(const CalibrationSpec& spec, const JobOptions& o) 
   if (wide) wide_stats = std::make_unique<BedStats>(bed_stats(*wide));
   if (gbed) g_stats = std::make_unique<BedStats>(bed_stats(*gbed));
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  out.calibration = analyse(spec, out.results, out.main_bed, wide_stats.get(), g_stats.get(), out.wall_seconds);
+  std::vector<BedStats> replica_stats;
+  for (const auto& b : replicas) replica_stats.push_back(bed_stats(b));
+  out.calibration = analyse(spec, out.results, out.main_bed, wide_stats.get(), g_stats.get(), out.wall_seconds,
+                            replica_stats);
   out.runs = specs.size();
   write_outputs(out.calibration, out.medium_path, work);
   return out;

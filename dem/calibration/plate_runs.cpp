@@ -130,6 +130,7 @@ const char* bed_name(BedKind k) {
     case BedKind::Main: return "main";
     case BedKind::Wide: return "wide";
     case BedKind::Gravity: return "gravity";
+    case BedKind::Replica: return "replica";
   }
   return "main";
 }
@@ -155,7 +156,19 @@ json RunSpec::to_json() const {
   if (plate.x_m) j["x_m"] = *plate.x_m;
   if (plate.start_depth_m) j["start_depth_m"] = *plate.start_depth_m;
   if (group == "lambda") j["froude"] = froude;
+  if (bed == BedKind::Replica) j["replica_seed"] = replica_seed;
   return j;
+}
+
+const dem::Bed* CalibrationBeds::of(const RunSpec& r) const {
+  switch (r.bed) {
+    case BedKind::Main: return main;
+    case BedKind::Wide: return wide;
+    case BedKind::Gravity: return gravity;
+    case BedKind::Replica:
+      return r.replica >= 1 && static_cast<std::size_t>(r.replica) <= replicas.size() ? replicas[r.replica - 1] : nullptr;
+  }
+  return nullptr;
 }
 
 BedGeometry bed_geometry(const dem::Bed& bed) {
@@ -213,19 +226,48 @@ RunSpec plan_plate_run(const CalibrationSpec& spec, const BedGeometry& g, const 
   return r;
 }
 
-std::vector<RunSpec> plan_all_runs(const CalibrationSpec& spec, const dem::Bed& main, const dem::Bed* wide,
-                                   const dem::Bed* gbed, const dem::ContactLaw& law) {
-  std::vector<RunSpec> out;
-  const BedGeometry gm = bed_geometry(main);
-  const double v = spec.plate.speed_mps;
+namespace {
+
+// The grid runs on one bed (id suffix for a replica).
+void plan_grid_runs(const CalibrationSpec& spec, const dem::Bed& bed, const dem::ContactLaw& law,
+                    const std::string& suffix, std::vector<RunSpec>& out) {
+  const BedGeometry g = bed_geometry(bed);
   for (double b : spec.beta_deg) {
     for (double gdeg : spec.gamma_deg) {
-      RunSpec r = plan_plate_run(spec, gm, law, main, b, gdeg, v);
+      RunSpec r = plan_plate_run(spec, g, law, bed, b, gdeg, spec.plate.speed_mps);
       r.group = "grid";
-      r.id = "grid_b" + angle_tag(b) + "_g" + angle_tag(gdeg);
+      r.id = "grid_b" + angle_tag(b) + "_g" + angle_tag(gdeg) + suffix;
       out.push_back(r);
     }
   }
+}
+
+// The constant-speed lambda runs on one bed (Froude numbers with the main bed's gravity).
+void plan_lambda_runs(const CalibrationSpec& spec, const dem::Bed& bed, double g_main, const dem::ContactLaw& law,
+                      const std::string& suffix, std::vector<RunSpec>& out) {
+  if (!spec.lambda.enabled) return;
+  const BedGeometry g = bed_geometry(bed);
+  const double R = spec.lambda.radius_m > 0.0 ? spec.lambda.radius_m : 0.5 * spec.plate.length_m;
+  for (double fr : spec.lambda.froude) {
+    const double speed = fr * std::sqrt(g_main * R);
+    RunSpec r = plan_plate_run(spec, g, law, bed, 0.0, 90.0, speed);
+    r.group = "lambda";
+    r.froude = fr;
+    r.id = "lambda_fr" + angle_tag(fr) + suffix;
+    r.plate.sample_every_steps =
+        std::max(1, static_cast<int>(r.estimated_steps / std::max(1, spec.lambda.samples_per_run)));
+    out.push_back(r);
+  }
+}
+
+}  // namespace
+
+std::vector<RunSpec> plan_all_runs(const CalibrationSpec& spec, const CalibrationBeds& beds, const dem::ContactLaw& law) {
+  std::vector<RunSpec> out;
+  const dem::Bed& main = *beds.main;
+  const BedGeometry gm = bed_geometry(main);
+  const double v = spec.plate.speed_mps;
+  plan_grid_runs(spec, main, law, "", out);
   if (spec.speed_check) {
     RunSpec r = plan_plate_run(spec, gm, law, main, spec.speed_check_deg.first, spec.speed_check_deg.second, 0.5 * v);
     r.group = "speed_halving";
@@ -237,19 +279,19 @@ std::vector<RunSpec> plan_all_runs(const CalibrationSpec& spec, const dem::Bed& 
     r.plate.sample_every_steps *= 2;
     out.push_back(r);
   }
-  if (spec.wall_check && wide != nullptr) {
-    RunSpec r = plan_plate_run(spec, bed_geometry(*wide), law, *wide, spec.wall_check_deg.first,
+  if (spec.wall_check && beds.wide != nullptr) {
+    RunSpec r = plan_plate_run(spec, bed_geometry(*beds.wide), law, *beds.wide, spec.wall_check_deg.first,
                                spec.wall_check_deg.second, v);
     r.group = "wall";
     r.bed = BedKind::Wide;
     r.id = "wall_b" + angle_tag(spec.wall_check_deg.first) + "_g" + angle_tag(spec.wall_check_deg.second);
     out.push_back(r);
   }
-  if (spec.gravity.enabled && gbed != nullptr) {
+  if (spec.gravity.enabled && beds.gravity != nullptr) {
     // Same inertial number as at the main gravity: v scales with sqrt(g).
-    const double vg = v * std::sqrt(gbed->gravity_mps2 / main.gravity_mps2);
+    const double vg = v * std::sqrt(beds.gravity->gravity_mps2 / main.gravity_mps2);
     for (const auto& q : spec.gravity.points_deg) {
-      RunSpec r = plan_plate_run(spec, bed_geometry(*gbed), law, *gbed, q.first, q.second, vg);
+      RunSpec r = plan_plate_run(spec, bed_geometry(*beds.gravity), law, *beds.gravity, q.first, q.second, vg);
       r.group = "gravity";
       r.bed = BedKind::Gravity;
       r.id = "gravity_b" + angle_tag(q.first) + "_g" + angle_tag(q.second);
@@ -258,17 +300,16 @@ std::vector<RunSpec> plan_all_runs(const CalibrationSpec& spec, const dem::Bed& 
       out.push_back(r);
     }
   }
-  if (spec.lambda.enabled) {
-    const double R = spec.lambda.radius_m > 0.0 ? spec.lambda.radius_m : 0.5 * spec.plate.length_m;
-    for (double fr : spec.lambda.froude) {
-      const double speed = fr * std::sqrt(main.gravity_mps2 * R);
-      RunSpec r = plan_plate_run(spec, gm, law, main, 0.0, 90.0, speed);
-      r.group = "lambda";
-      r.froude = fr;
-      r.id = "lambda_fr" + angle_tag(fr);
-      r.plate.sample_every_steps =
-          std::max(1, static_cast<int>(r.estimated_steps / std::max(1, spec.lambda.samples_per_run)));
-      out.push_back(r);
+  plan_lambda_runs(spec, main, main.gravity_mps2, law, "", out);
+  for (std::size_t k = 0; k < spec.replica_seeds.size() && k < beds.replicas.size(); ++k) {
+    const std::size_t first = out.size();
+    const std::string suffix = "_s" + std::to_string(spec.replica_seeds[k]);
+    plan_grid_runs(spec, *beds.replicas[k], law, suffix, out);
+    plan_lambda_runs(spec, *beds.replicas[k], main.gravity_mps2, law, suffix, out);
+    for (std::size_t i = first; i < out.size(); ++i) {
+      out[i].bed = BedKind::Replica;
+      out[i].replica = static_cast<int>(k + 1);
+      out[i].replica_seed = spec.replica_seeds[k];
     }
   }
   return out;
@@ -326,7 +367,7 @@ std::optional<RunResult> load_run(const std::string& path, const RunSpec& spec) 
   }
 }
 
-std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const dem::Bed* beds[3], const dem::ContactLaw& law,
+std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const CalibrationBeds& beds, const dem::ContactLaw& law,
                                int threads, bool resume, const std::string& run_dir, const RunDone& on_done,
                                const CancelToken* cancel) {
   std::vector<RunResult> results(specs.size());
@@ -359,7 +400,7 @@ std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const dem::Bed
         if (cached) {
           r = std::move(*cached);
         } else {
-          const dem::Bed* bed = beds[static_cast<int>(s.bed)];
+          const dem::Bed* bed = beds.of(s);
           if (bed == nullptr) throw Error("calibrate: run " + s.id + " needs a bed that was not built");
           r = execute_run(s, *bed, law, cancel);
           save_run(path, r);

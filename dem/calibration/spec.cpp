@@ -1,5 +1,6 @@
 #include "drft/calibration/spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -149,6 +150,26 @@ CalibrationSpec read_calibration_spec(const json& root_json, const std::string& 
   s.lambda.enabled = lam;
   if (lam && s.lambda.froude.empty()) s.lambda.froude = {1, 3, 6, 12, 25};
 
+  if (auto rep = root.optional_object("replicas")) {
+    const std::string path = rep->path_of("seeds");
+    const json* v = rep->raw("seeds");
+    if (v == nullptr || !v->is_array() || v->empty()) {
+      throw ConfigError(path, path + ": must be a non-empty array of bed seeds (integers), e.g. [2, 3]");
+    }
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      const std::string at = path + "[" + std::to_string(i) + "]";
+      const double x = ConfigReader::check_number((*v)[i], at, Range::closed(0.0, 4.6e18));
+      if (x != std::floor(x)) throw ConfigError(at, at + " = " + (*v)[i].dump() + ": must be a whole number (a seed)");
+      const auto seed = static_cast<std::uint64_t>(x);
+      if (seed == s.bed.deposit.seed || std::find(s.replica_seeds.begin(), s.replica_seeds.end(), seed) != s.replica_seeds.end()) {
+        throw ConfigError(at, at + " = " + std::to_string(seed) + ": each bed needs its own seed (bed.seed is " +
+                                  std::to_string(s.bed.deposit.seed) + ")");
+      }
+      s.replica_seeds.push_back(seed);
+    }
+    rep->finish();
+  }
+
   if (auto pr = root.optional_object("projectile")) {
     s.projectile.radius_m = pr->number("radius_m", s.projectile.radius_m, Range::open(0.0, 10.0, "m"));
     s.projectile.density_kgpm3 = pr->number("density_kgpm3", s.projectile.density_kgpm3, Range::open(0.0, 1e6, "kg/m^3"));
@@ -181,6 +202,7 @@ CalibrationSpec read_calibration_spec(const json& root_json, const std::string& 
                                         {"samples_per_run", s.lambda.samples_per_run}}
                                  : json(false);
   r["projectile"] = {{"radius_m", s.projectile.radius_m}, {"density_kgpm3", s.projectile.density_kgpm3}};
+  if (!s.replica_seeds.empty()) r["replicas"] = {{"seeds", s.replica_seeds}};  // absent: one bed, as before
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -187,6 +188,48 @@ TEST(ShippedCalibration, MediumRecordsTheShippedConfigAndLoads) {
   fs::remove_all(out);
 }
 
+// Two independently settled beds (seeds 3 and 4): every grid point of the table is the mean of
+// the two beds' measured alpha0 (read back from the runs in calibration.json), and, least squares
+// being linear in the data, the generic fit of the mean table equals the mean of the per-bed fits.
+TEST(CalibrationReplicas, TableIsTheMeanOverTheBeds) {
+  const fs::path work = fs::temp_directory_path() / ("drft_calibration_replicas_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  const CliRun r = drft("calibrate " + cfg("calibrate_quick.json") + " --work " + work.string() +
+                        " -j 2 -q --set 'replicas={\"seeds\":[4]}'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json cal = read_json(work / "calibration.json");
+  ASSERT_EQ(cal["runs"].size(), 2u * (9 + 2));  // 3 x 3 grid and 2 lambda runs per bed
+  std::map<std::string, std::vector<double>> z;  // "beta,gamma" -> alpha0_z per bed
+  for (const auto& run : cal["runs"]) {
+    if (run["group"] != "grid") continue;
+    EXPECT_EQ(run["bed"] == "replica", run.contains("replica_seed"));
+    z[run["beta_deg"].dump() + "," + run["gamma_deg"].dump()].push_back(run["alpha0_z_kgpm3"].get<double>());
+  }
+  std::ifstream table(work / "alpha_table.csv");
+  std::string line;
+  std::getline(table, line);
+  int points = 0;
+  while (std::getline(table, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    const auto& v = z.at(json(std::stod(f[0])).dump() + "," + json(std::stod(f[1])).dump());
+    ASSERT_EQ(v.size(), 2u);
+    EXPECT_NEAR(std::stod(f[3]), 0.5 * (v[0] + v[1]), 1e-6 * (std::fabs(v[0]) + std::fabs(v[1])) + 1e-9) << line;
+    ++points;
+  }
+  EXPECT_EQ(points, 9);
+  const json& rep = cal["replicas"];
+  ASSERT_EQ(rep["beds"].size(), 2u);
+  EXPECT_EQ(rep["beds"][1]["seed"], 4);
+  const double z0 = rep["beds"][0]["zeta0_kgpm3"], z1 = rep["beds"][1]["zeta0_kgpm3"];
+  const json m = read_json(work / "medium.json");
+  EXPECT_NEAR(m["alpha"]["zeta0_kgpm3"].get<double>(), 0.5 * (z0 + z1), 1e-9 * std::fabs(z0 + z1));
+  EXPECT_GE(m["provenance"]["zeta0_se_kgpm3"].get<double>(), rep["zeta0_kgpm3"]["se_spread"].get<double>());
+  EXPECT_EQ(m["provenance"]["replicas"]["beds"].size(), 2u);
+  fs::remove_all(work);
+}
+
 TEST(CalibrationConfig, BadValuesExitTwoNamingTheJsonPath) {
   const fs::path work = fs::temp_directory_path() / ("drft_calibration_bad_" + std::to_string(::getpid()));
   const std::string base = "calibrate " + cfg("calibrate_quick.json") + " --work " + work.string() + " -q ";
@@ -199,6 +242,10 @@ TEST(CalibrationConfig, BadValuesExitTwoNamingTheJsonPath) {
       {"--set 'checks.gravity={\"points_deg\":[[0]]}'", "checks.gravity.points_deg[0]"},
       {"--set lambda.froude=[]", "lambda.froude"},
       {"--set plate.horizontal_skip_m=1", "plate.horizontal_skip_m"},
+      {"--set 'replicas={\"seeds\":[3]}'", "replicas.seeds[0] = 3: each bed needs its own seed (bed.seed is 3)"},
+      {"--set 'replicas={\"seeds\":[]}'", "replicas.seeds: must be a non-empty array"},
+      {"--set 'replicas={\"seeds\":[4,4]}'", "replicas.seeds[1]"},
+      {"--set 'replicas={\"seeds\":[2.5]}'", "replicas.seeds[0]"},
   };
   for (const auto& c : cases) {
     const CliRun r = drft(base + c.first);

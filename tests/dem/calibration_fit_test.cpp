@@ -240,4 +240,48 @@ TEST(CalibrationLambda, RecoversLambdaRhoV2) {
   EXPECT_GT(f.r2, 0.99);
 }
 
+TEST(CalibrationReplicas, MeanAndBothStandardErrorsByHand) {
+  const ReplicaMean m = combine_replicas({1.0, 2.0, 3.0}, {0.3, 0.4, 0.5});
+  EXPECT_EQ(m.n, 3);
+  EXPECT_DOUBLE_EQ(m.mean, 2.0);
+  EXPECT_DOUBLE_EQ(m.sd, 1.0);                              // sample sd of 1, 2, 3
+  EXPECT_DOUBLE_EQ(m.se_spread, 1.0 / std::sqrt(3.0));
+  EXPECT_DOUBLE_EQ(m.se_fits, std::sqrt(0.09 + 0.16 + 0.25) / 3.0);
+  EXPECT_DOUBLE_EQ(m.se, m.se_spread);                      // the larger
+  const ReplicaMean quiet = combine_replicas({5.0, 5.0}, {0.2, 0.2});
+  EXPECT_DOUBLE_EQ(quiet.se_spread, 0.0);
+  EXPECT_DOUBLE_EQ(quiet.se, std::sqrt(0.08) / 2.0);        // beds that agree keep their fits' error
+  // One bed: exactly the bed's value and error (a calibration without replicas is unchanged).
+  const double v = 0.1 + 0.2, s = 1.0 / 3.0;
+  const ReplicaMean one = combine_replicas({v}, {s});
+  EXPECT_EQ(one.mean, v);
+  EXPECT_EQ(one.se, s);
+  EXPECT_TRUE(std::isnan(combine_replicas({}, {}).mean));
+}
+
+// Synthetic beds: each bed's true value is offset from the medium's (packing differs, sd 1) and its
+// fit adds noise with a known standard error 0.3. The fits' error alone misses the bed-to-bed part;
+// the combined error covers the truth about as often as a 3-bed t interval should.
+TEST(CalibrationReplicas, SpreadBetweenBedsEntersTheError) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> bed(0.0, 1.0), fit(0.0, 0.3);
+  int covered = 0, covered_fits_only = 0;
+  const int trials = 4000;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> values, se;
+    for (int k = 0; k < 3; ++k) {
+      values.push_back(10.0 + bed(rng) + fit(rng));
+      se.push_back(0.3);
+    }
+    const ReplicaMean m = combine_replicas(values, se);
+    // 2 sigma with a t quantile for 2 degrees of freedom at 95 % (4.30) would be exact; 2 SE covers
+    // 82 % for a t(2) variable.
+    if (std::fabs(m.mean - 10.0) < 2.0 * m.se) ++covered;
+    if (std::fabs(m.mean - 10.0) < 2.0 * m.se_fits) ++covered_fits_only;
+  }
+  EXPECT_GT(covered, 0.78 * trials);
+  EXPECT_LT(covered, 0.90 * trials);
+  EXPECT_LT(covered_fits_only, 0.45 * trials);  // true sd of the mean 0.60, fits' SE 0.17
+}
+
 }  // namespace

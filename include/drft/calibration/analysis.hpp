@@ -56,8 +56,13 @@ struct Calibration {
   nlohmann::json calibration_json; // everything, for calibration.json
 };
 
+// `replicas`: the stats of the replica beds, in spec.replica_seeds order. With replicas, the table
+// is the mean over the beds of each grid point (standard error: combine_replicas), lambda is fitted
+// to the runs of every bed (each against its own bed's quasi-static line), the medium's bulk density
+// is the beds' mean, and calibration.json's `replicas` gives the per-bed zeta0, lambda and spreads.
 Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& results, const BedStats& main,
-                    const BedStats* wide, const BedStats* gravity_bed, double wall_seconds);
+                    const BedStats* wide, const BedStats* gravity_bed, double wall_seconds,
+                    const std::vector<BedStats>& replicas = {});
 
 // The measured table as CSV: beta_deg,gamma_deg,alpha0_x_kgpm3,alpha0_z_kgpm3,se_x,se_z,
 // fit_x,fit_z (generic Fourier), inertial_max, samples.

@@ -22,13 +22,16 @@ namespace drft::calibration {
 
 namespace calib = drft::dem::calib;
 
-// Which bed a run uses.
-enum class BedKind { Main = 0, Wide = 1, Gravity = 2 };
+// Which bed a run uses: the main bed, the wall check's, the gravity check's, or a replica (an
+// independently settled copy of the main bed, `replicas.seeds`).
+enum class BedKind { Main = 0, Wide = 1, Gravity = 2, Replica = 3 };
 
 struct RunSpec {
   std::string id;         // file name stem, e.g. "grid_b-60_g30"
   std::string group;      // grid | speed_halving | wall | gravity | lambda
   BedKind bed = BedKind::Main;
+  int replica = 0;        // Replica: 1-based index into spec.replica_seeds (0 otherwise)
+  std::uint64_t replica_seed = 0;
   double beta_deg = 0.0, gamma_deg = 0.0;
   double froude = 0.0;    // lambda runs: v / sqrt(g R)
   dem::PlateSpec plate;   // drive (angles in radians)
@@ -60,10 +63,19 @@ BedGeometry bed_geometry(const dem::Bed& bed);
 RunSpec plan_plate_run(const CalibrationSpec& spec, const BedGeometry& bed, const dem::ContactLaw& law,
                        const dem::Bed& grains_for_dt, double beta_deg, double gamma_deg, double speed_mps);
 
-// Every run of the calibration: grid, speed halving, wall, gravity, lambda.
-// `g_main` is the main bed's gravity (Froude numbers of the lambda runs).
-std::vector<RunSpec> plan_all_runs(const CalibrationSpec& spec, const dem::Bed& main, const dem::Bed* wide,
-                                   const dem::Bed* gravity_bed, const dem::ContactLaw& law);
+// The beds of a calibration: main, wide and gravity (null when their check is off), then one per
+// replica seed, in spec order.
+struct CalibrationBeds {
+  const dem::Bed* main = nullptr;
+  const dem::Bed* wide = nullptr;
+  const dem::Bed* gravity = nullptr;
+  std::vector<const dem::Bed*> replicas;
+  const dem::Bed* of(const RunSpec& r) const;  // the bed a run uses (null: not built)
+};
+
+// Every run of the calibration: grid, speed halving, wall, gravity, lambda, then the grid and lambda
+// runs again on each replica bed (ids with the suffix _s<seed>).
+std::vector<RunSpec> plan_all_runs(const CalibrationSpec& spec, const CalibrationBeds& beds, const dem::ContactLaw& law);
 
 // Run one plate intrusion (removing the grains under the plate first when spec.cavity). A requested
 // `cancel` (may be null) stops it within 1000 DEM steps with InterruptedError.
@@ -80,7 +92,7 @@ std::optional<RunResult> load_run(const std::string& path, const RunSpec& spec);
 // `on_done(result, finished_weight, total_weight)` is called (serialised) after each run. A requested
 // `cancel` stops every thread (finished runs keep their results files) and throws InterruptedError.
 using RunDone = std::function<void(const RunResult&, double, double)>;
-std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const dem::Bed* beds[3],
+std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const CalibrationBeds& beds,
                                const dem::ContactLaw& law, int threads, bool resume, const std::string& run_dir,
                                const RunDone& on_done, const CancelToken* cancel = nullptr);
 

@@ -3,6 +3,7 @@
 // Every key is read through ConfigReader (JSON paths in errors, unknown keys rejected).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,6 +63,9 @@ struct CalibrationSpec {
   GravityCheck gravity;
   LambdaSettings lambda;
   ProjectileSettings projectile;
+  // Seeds of further beds, deposited and settled like the main bed but independently; the grid and
+  // lambda runs are repeated on each and averaged (`replicas.seeds`; empty: the main bed only).
+  std::vector<std::uint64_t> replica_seeds;
   nlohmann::json resolved;          // fully resolved config
 };
 

@@ -153,4 +153,19 @@ struct LambdaFit {
 // Weighted (1/se^2) least squares through the origin of excess on v^2.
 LambdaFit fit_lambda(const std::vector<LambdaRun>& runs, double bulk_density_kgpm3);
 
+// ---------------------------------------------------------------------------
+// Several independently settled beds
+// ---------------------------------------------------------------------------
+
+// One quantity measured on n beds, each value with its own fit's standard error: the plain mean,
+// the standard error of that mean from the fits, sqrt(sum se_i^2) / n, and from the spread between
+// the beds, sd / sqrt(n) (sd with n - 1; needs n >= 2). `se` is the larger: the fits alone do not
+// see the bed-to-bed variation of the packing, and for few beds the spread is itself uncertain.
+struct ReplicaMean {
+  double mean = 0.0, sd = 0.0;
+  double se_fits = 0.0, se_spread = 0.0, se = 0.0;
+  int n = 0;
+};
+ReplicaMean combine_replicas(const std::vector<double>& values, const std::vector<double>& se);
+
 }  // namespace drft::dem::calib
