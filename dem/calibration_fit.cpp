@@ -173,6 +173,60 @@ LambdaFit fit_lambda(const std::vector<LambdaRun>& runs, double rho) {
   return f;
 }
 
+LambdaPowerFit fit_lambda_power(const std::vector<LambdaRun>& runs, double rho) {
+  LambdaPowerFit f;
+  std::vector<double> x, y, w;
+  double log_fr_sum = 0.0;
+  for (const auto& r : runs) {
+    const double v2 = r.speed_mps * r.speed_mps;
+    const double lam = r.excess_npm2 / (rho * v2);
+    if (!(lam > 0.0) || !(r.froude > 0.0)) {
+      f.reason = "a run with lambda <= 0 (no power law through it)";
+      return f;
+    }
+    const double se_log = r.excess_se_npm2 > 0.0 ? r.excess_se_npm2 / r.excess_npm2 : 1.0;
+    x.push_back(std::log(r.froude));
+    y.push_back(std::log(lam));
+    w.push_back(1.0 / (se_log * se_log));
+    log_fr_sum += x.back();
+  }
+  if (x.size() < 2) {
+    f.reason = "fewer than 2 lambda runs";
+    return f;
+  }
+  f.reference_froude = std::exp(log_fr_sum / static_cast<double>(x.size()));
+  const double x0 = std::log(f.reference_froude);
+  double sw = 0, swx = 0, swy = 0, swxx = 0, swxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double xi = x[i] - x0;
+    sw += w[i];
+    swx += w[i] * xi;
+    swy += w[i] * y[i];
+    swxx += w[i] * xi * xi;
+    swxy += w[i] * xi * y[i];
+  }
+  const double det = sw * swxx - swx * swx;
+  if (!(det > 0.0)) {
+    f.reason = "the lambda runs share one Froude number";
+    return f;
+  }
+  const double slope = (sw * swxy - swx * swy) / det, intercept = (swxx * swy - swx * swxy) / det;
+  double chi2 = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double res = y[i] - intercept - slope * (x[i] - x0);
+    chi2 += w[i] * res * res;
+  }
+  const double dof = x.size() > 2 ? static_cast<double>(x.size() - 2) : 1.0;
+  f.reduced_chi2 = chi2 / dof;
+  const double scale = std::sqrt(std::max(1.0, f.reduced_chi2));
+  f.exponent = -slope;
+  f.exponent_se = std::sqrt(sw / det) * scale;
+  f.lambda_ref = std::exp(intercept);
+  f.lambda_ref_se = f.lambda_ref * std::sqrt(swxx / det) * scale;
+  f.valid = true;
+  return f;
+}
+
 ReplicaMean combine_replicas(const std::vector<double>& values, const std::vector<double>& se) {
   ReplicaMean m;
   m.n = static_cast<int>(values.size());

@@ -94,6 +94,12 @@ Dual<N> sqrt(const Dual<N>& x) {
   const double r = std::sqrt(x.v);
   return chain(x, r, r > 0 ? 0.5 / r : 0.0);  // no slope at 0 (|v| at v = 0: take 0)
 }
+// x^q for x > 0.
+template <int N>
+Dual<N> pow(const Dual<N>& x, double q) {
+  const double r = std::pow(x.v, q);
+  return chain(x, r, q * r / x.v);
+}
 template <int N>
 Dual<N> cos(const Dual<N>& x) {
   return chain(x, std::cos(x.v), -std::sin(x.v));

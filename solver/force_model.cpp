@@ -138,7 +138,9 @@ template <class T>
     out.fz = -al.z * k;
   }
   if (vn > 0 && med.pi_i > 0) {
-    const T k = w * med.pi_i * vn * vn * len;
+    using std::pow;
+    T k = w * med.pi_i * vn * vn * len;
+    if (med.lambda_exponent != 0.0) k = k * pow(vn * med.inv_lambda_reference, -med.lambda_exponent);
     out.ix = -k * nx;
     out.iz = -k * nz;
   }
@@ -313,6 +315,8 @@ ScaledMedium scale_medium(const Medium& medium, const Projectile& p) {
   const double r2m = p.radius_m * p.radius_m / p.mass_per_length_kgpm;
   s.alpha_scale = r2m;
   s.pi_i = medium.lambda * medium.bulk_density_kgpm3 * r2m;
+  s.lambda_exponent = medium.lambda_exponent;
+  s.inv_lambda_reference = 1.0 / medium.lambda_reference_froude;
   s.inv_inertia = 1.0 / p.inertia_factor;
   return s;
 }

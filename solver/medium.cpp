@@ -133,6 +133,12 @@ Medium read_medium(ConfigReader& r) {
   ConfigReader alpha = r.object("alpha");
   m.alpha = read_alpha(alpha);
   m.lambda = r.number("lambda", 1.0, Range::non_negative());
+  if (auto ls = r.optional_object("lambda_speed")) {
+    // Above 1 the force lambda(u) rho v_n^2 ~ u^(2 - p) would have an unbounded slope at v_n = 0.
+    m.lambda_exponent = ls->require_number("exponent", Range::closed(0.0, 1.0));
+    m.lambda_reference_froude = ls->number("reference_froude", 1.0, Range::open(0.0, 1000.0));
+    ls->finish();
+  }
   m.bulk_density_kgpm3 = r.require_number("bulk_density_kgpm3", Range::positive("kg/m^3"));
   if (const Json* p = r.raw("provenance")) m.provenance = *p;
   r.finish();
@@ -261,12 +267,16 @@ Json medium_to_json(const Medium& m) {
     alpha["alpha0_z_kgpm3"] = az;
     alpha["interpolation"] = t.bicubic() ? "bicubic" : "bilinear";
   }
-  return {{"name", m.name},
+  Json out = {{"name", m.name},
           {"projectile_convention", to_string(m.projectile_convention)},
           {"alpha", alpha},
           {"lambda", m.lambda},
           {"bulk_density_kgpm3", m.bulk_density_kgpm3},
           {"provenance", m.provenance}};
+  if (m.lambda_exponent != 0.0) {
+    out["lambda_speed"] = {{"exponent", m.lambda_exponent}, {"reference_froude", m.lambda_reference_froude}};
+  }
+  return out;
 }
 
 Json medium_file_json(const Medium& m) { return m.file ? to_json(*m.file) : Json(nullptr); }

@@ -1,5 +1,6 @@
 #include "drft/calibration/analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -447,6 +448,37 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
     }
   }
 
+  // --- the same medium with the speed-dependent lambda (issue: lambda falls with Fr) ------
+  json lambda_speed = nullptr;
+  if (spec.lambda.enabled && !c.lambda_runs.empty()) {
+    c.lambda_power = calib::fit_lambda_power(c.lambda_runs, rho_beds);
+    const calib::LambdaPowerFit& pf = c.lambda_power;
+    lambda_speed = {{"valid", pf.valid},
+                    {"model", "lambda(u) = lambda_ref (u / reference_froude)^-exponent, u = v_n / sqrt(g R)"},
+                    {"method", "weighted least squares of ln(lambda_i) on ln(Fr_i) over the lambda runs of every bed"}};
+    if (!pf.valid) {
+      lambda_speed["reason"] = pf.reason;
+    } else {
+      lambda_speed["lambda_ref"] = pf.lambda_ref;
+      lambda_speed["lambda_ref_se"] = pf.lambda_ref_se;
+      lambda_speed["exponent"] = pf.exponent;
+      lambda_speed["exponent_se"] = pf.exponent_se;
+      lambda_speed["reference_froude"] = pf.reference_froude;
+      lambda_speed["reduced_chi2"] = pf.reduced_chi2;
+      const double p = std::clamp(pf.exponent, 0.0, 1.0);  // the medium's range (docs/physics.md)
+      if (p != pf.exponent) lambda_speed["note"] = "exponent outside [0, 1]: the medium uses " + std::to_string(p);
+      c.speed_medium = c.medium;
+      c.speed_medium.name = spec.name + "_lambda_speed";
+      c.speed_medium.lambda = pf.lambda_ref;
+      c.speed_medium.lambda_exponent = p;
+      c.speed_medium.lambda_reference_froude = pf.reference_froude;
+      json sp = prov;
+      sp["lambda_speed"] = lambda_speed;
+      c.speed_medium.provenance = sp;
+      c.has_speed_medium = true;
+    }
+  }
+
   // --- calibration.json -----------------------------------------------------
   json runs = json::array();
   for (const auto& a : c.runs) {
@@ -493,6 +525,7 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
               {"wall_seconds", wall_seconds},
               {"metadata", run_metadata()}};
   if (n_beds > 1) cal["replicas"] = replica_json;
+  if (!lambda_speed.is_null()) cal["lambda_speed"] = lambda_speed;
   if (c.has_full) cal["fourier_full"] = fourier_json(c.full);
   else if (spec.fourier_full) cal["fourier_full"] = "not determined by this grid (rank deficient)";
   if (wide) cal["wide_bed"] = {{"grains", wide->grains}, {"width_m", wide->width_m}, {"depth_m", wide->depth_m}};

@@ -160,6 +160,9 @@ void write_outputs(const Calibration& cal, const std::string& medium_path, const
   if (cal.has_table_medium) {
     write_file_atomic(work + "/alpha_table_medium.json", medium_to_json(cal.table_medium).dump(2) + "\n");
   }
+  if (cal.has_speed_medium) {
+    write_file_atomic(work + "/medium_lambda_speed.json", medium_to_json(cal.speed_medium).dump(2) + "\n");
+  }
   write_file_atomic(work + "/alpha_table.csv", table_csv(cal));
   write_file_atomic(work + "/calibration.json", cal.calibration_json.dump(2) + "\n");
 }

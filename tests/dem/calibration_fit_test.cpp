@@ -240,6 +240,43 @@ TEST(CalibrationLambda, RecoversLambdaRhoV2) {
   EXPECT_GT(f.r2, 0.99);
 }
 
+// Synthetic constant-speed runs from a known power law lambda = 6.8 Fr^-0.3 (the 2D DEM's measured
+// trend runs from 6.8 at Fr 1 to 2.6 at Fr 25), 3 % noise: the fit recovers both within 3 SE.
+TEST(CalibrationLambda, PowerLawRecoveredFromSyntheticRuns) {
+  const double rho = 20.0, g = 9.81, R = 0.008;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<LambdaRun> runs;
+  for (double fr : {1.0, 3.0, 6.0, 12.0, 25.0}) {
+    LambdaRun r;
+    r.froude = fr;
+    r.speed_mps = fr * std::sqrt(g * R);
+    const double truth = 6.8 * std::pow(fr, -0.3) * rho * r.speed_mps * r.speed_mps;
+    r.excess_se_npm2 = 0.03 * truth;
+    r.excess_npm2 = truth + r.excess_se_npm2 * noise(rng);
+    runs.push_back(r);
+  }
+  const LambdaPowerFit f = fit_lambda_power(runs, rho);
+  ASSERT_TRUE(f.valid) << f.reason;
+  EXPECT_NEAR(f.reference_froude, std::pow(1.0 * 3 * 6 * 12 * 25, 0.2), 1e-12);
+  EXPECT_NEAR(f.exponent, 0.3, 3 * f.exponent_se);
+  EXPECT_LT(f.exponent_se, 0.05);
+  const double at_ref = 6.8 * std::pow(f.reference_froude, -0.3);
+  EXPECT_NEAR(f.lambda_ref, at_ref, 3 * f.lambda_ref_se);
+  // Without noise: exact.
+  for (auto& r : runs) r.excess_npm2 = 6.8 * std::pow(r.froude, -0.3) * rho * r.speed_mps * r.speed_mps;
+  const LambdaPowerFit exact = fit_lambda_power(runs, rho);
+  EXPECT_NEAR(exact.exponent, 0.3, 1e-12);
+  EXPECT_NEAR(exact.lambda_ref, at_ref, 1e-12 * at_ref);
+  // A constant lambda gives exponent 0; a negative excess or one Froude number is refused.
+  for (auto& r : runs) r.excess_npm2 = 2.5 * rho * r.speed_mps * r.speed_mps;
+  EXPECT_NEAR(fit_lambda_power(runs, rho).exponent, 0.0, 1e-12);
+  runs[2].excess_npm2 = -1.0;
+  EXPECT_FALSE(fit_lambda_power(runs, rho).valid);
+  std::vector<LambdaRun> one(2, runs[0]);
+  EXPECT_FALSE(fit_lambda_power(one, rho).valid);
+}
+
 TEST(CalibrationReplicas, MeanAndBothStandardErrorsByHand) {
   const ReplicaMean m = combine_replicas({1.0, 2.0, 3.0}, {0.3, 0.4, 0.5});
   EXPECT_EQ(m.n, 3);

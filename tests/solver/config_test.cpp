@@ -221,6 +221,31 @@ TEST(ImpactConfigRules, SolverChoiceAndRanges) {
             "solver.integration.mode = \"spline\": unknown choice; valid: arc, polygon");
 }
 
+// lambda_speed: read, echoed by medium_to_json (absent when constant), its range checked by path.
+TEST(ImpactConfigRules, SpeedDependentLambdaRoundTripsAndIsChecked) {
+  Json med = Json::parse(std::ifstream(std::string(DRFT_SOURCE_DIR) + "/data/media/generic_li2013.json"));
+  EXPECT_FALSE(medium_to_json(resolve_medium(med, "medium", config_dir())).contains("lambda_speed"));
+  med["lambda_speed"] = {{"exponent", 0.3}, {"reference_froude", 5.5}};
+  const Medium m = resolve_medium(med, "medium", config_dir());
+  EXPECT_EQ(m.lambda_exponent, 0.3);
+  EXPECT_EQ(m.lambda_reference_froude, 5.5);
+  const Medium again = resolve_medium(medium_to_json(m), "medium", config_dir());
+  EXPECT_EQ(again.lambda_exponent, 0.3);
+  EXPECT_EQ(again.lambda_reference_froude, 5.5);
+  Json j = minimal();
+  j["medium"] = med;
+  j["medium"]["lambda_speed"]["exponent"] = 1.5;
+  std::string path;
+  std::string msg = config_error([&] { read_impact_config(j, config_dir()); }, &path);
+  EXPECT_EQ(path, "medium.lambda_speed.exponent") << msg;
+  j["medium"]["lambda_speed"] = {{"reference_froude", 2.0}};
+  msg = config_error([&] { read_impact_config(j, config_dir()); }, &path);
+  EXPECT_EQ(path, "medium.lambda_speed.exponent") << msg;
+  j["medium"]["lambda_speed"] = {{"exponent", 0.2}, {"reference", 2.0}};
+  msg = config_error([&] { read_impact_config(j, config_dir()); }, &path);
+  EXPECT_TRUE(has(msg, "medium.lambda_speed.reference: unknown key")) << msg;
+}
+
 TEST(ImpactConfigRules, MissingMediumFile) {
   Json j = minimal();
   j["medium"] = "no_such_medium.json";

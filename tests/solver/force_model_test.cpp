@@ -302,6 +302,49 @@ TEST(ForceModelInertia, VerticalPushMatchesTrapezoidIntegral) {
   }
 }
 
+// Speed-dependent lambda: the inertial part is -pi_i int (u/u0)^-p (v.n)^2 n ds with u = v.n, by the
+// same trapezoid rule written here, and it is exactly the constant-lambda force when p = 0.
+TEST(ForceModelInertia, SpeedDependentLambdaMatchesTrapezoidIntegral) {
+  const double pi_i = 0.4, p = 0.3, u0 = 2.0, V = 2.5;
+  ForceModelOptions opt = arc_sharp();
+  opt.order = 16;
+  ScaledMedium power = unit_medium(pi_i);
+  power.lambda_exponent = p;
+  power.inv_lambda_reference = 1.0 / u0;
+  const DrftForceModel with(power, opt);
+  const DrftForceModel without(unit_medium(0.0), opt);
+  for (double d : {0.2, 1.0, 2.5}) {
+    const double h = d >= 2 ? kPi : std::acos(1.0 - d);
+    const double lo = std::max(kPi / 2 - h, 0.0), hi = std::min(kPi / 2 + h, kPi);
+    const int n = 200000;
+    double iz = 0;
+    for (int k = 0; k <= n; ++k) {
+      const double psi = lo + (hi - lo) * k / n;
+      const double w = (k == 0 || k == n) ? 0.5 : 1.0;
+      const double vn = V * std::sin(psi);
+      if (vn > 0) iz += w * std::pow(vn / u0, -p) * vn * vn * std::sin(psi);  // u^(2-p) -> 0 at the ends
+    }
+    iz *= -pi_i * (hi - lo) / n;
+    const ScaledState s = at_depth(d, 0.0, V);
+    const Resultant a = with.resultant(s), b = without.resultant(s);
+    // The integrand has a sqrt-like (sin^(2.7)) endpoint at psi = 0, pi for d >= 1: a little looser.
+    EXPECT_NEAR(a.fz - b.fz, iz, 2e-6 * std::fabs(iz)) << d;
+    EXPECT_NEAR(a.torque - b.torque, 0.0, 1e-10) << d;
+    // Homogeneous of degree 2 - p in the speed.
+    const Resultant a2 = with.resultant(at_depth(d, 0.0, 2 * V));
+    EXPECT_NEAR((a2.fz - b.fz) / (a.fz - b.fz), std::pow(2.0, 2.0 - p), 1e-12) << d;
+  }
+  ScaledMedium zero = unit_medium(pi_i);
+  zero.lambda_exponent = 0.0;
+  zero.inv_lambda_reference = 1.0 / u0;  // ignored at p = 0
+  const DrftForceModel constant(unit_medium(pi_i), opt), explicit_zero(zero, opt);
+  const ScaledState s = at_depth(0.7, 1.3, 2.1, 0.4, 0.2);
+  const Resultant r1 = constant.resultant(s), r2 = explicit_zero.resultant(s);
+  EXPECT_EQ(r1.fx, r2.fx);
+  EXPECT_EQ(r1.fz, r2.fz);
+  EXPECT_EQ(r1.torque, r2.torque);
+}
+
 TEST(ForceModelRegularisation, DefaultCloseToSharpAtHighSpeed) {
   // Away from rest (|v| >> v_reg) the smoothing only touches the thin band |v.n| < v_reg, of angular
   // width ~ 2 v_reg/|v|; the symmetric smoothstep makes the change second order for the exact arc.

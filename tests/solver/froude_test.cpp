@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,11 @@ namespace {
 
 const double kRadius = 0.00808;
 
-nlohmann::json config(double g, double speed_mps, double angle_deg) {
+nlohmann::json config(double g, double speed_mps, double angle_deg,
+                      const nlohmann::json& medium = "generic_li2013") {
   return {{"gravity", g},
           {"projectile", {{"radius_m", kRadius}, {"density_kgpm3", 2500}}},
-          {"medium", "generic_li2013"},
+          {"medium", medium},
           {"launch", {{"speed_mps", speed_mps}, {"angle_deg", angle_deg}}},
           {"output", {{"trajectory", true}, {"sample_every_scaled", 0.01}}}};
 }
@@ -45,7 +47,7 @@ std::vector<Back> to_scaled_from_si(const ImpactSpec& spec, const ImpactResult& 
 
 const double kGravities[] = {9.81, 1.62, 6.27e-5};
 
-TEST(FroudeCollapse, SameFroudeSamePathAtThreeGravities) {
+void expect_collapse(const nlohmann::json& medium) {
   const std::string dir = std::string(DRFT_SOURCE_DIR) + "/data/configs";
   struct Case {
     double fr, angle;
@@ -56,7 +58,7 @@ TEST(FroudeCollapse, SameFroudeSamePathAtThreeGravities) {
     std::vector<ImpactResult> results;
     for (double g : kGravities) {
       const double speed = c.fr * std::sqrt(g * kRadius);
-      specs.push_back(read_impact_config(config(g, speed, c.angle), dir));
+      specs.push_back(read_impact_config(config(g, speed, c.angle, medium), dir));
       EXPECT_NEAR(specs.back().launch.froude, c.fr, 1e-13 * c.fr);
       results.push_back(run_impact(specs.back()));
     }
@@ -77,6 +79,17 @@ TEST(FroudeCollapse, SameFroudeSamePathAtThreeGravities) {
       EXPECT_LE(worst, 1e-9) << "Fr " << c.fr << " angle " << c.angle << " g " << kGravities[k];
     }
   }
+}
+
+TEST(FroudeCollapse, SameFroudeSamePathAtThreeGravities) { expect_collapse("generic_li2013"); }
+
+// lambda(u) depends on the element's normal speed in Froude units only: the collapse stays exact.
+TEST(FroudeCollapse, SpeedDependentLambdaKeepsTheCollapse) {
+  nlohmann::json medium = nlohmann::json::parse(
+      std::ifstream(std::string(DRFT_SOURCE_DIR) + "/data/media/generic_li2013.json"));
+  medium["lambda"] = 3.0;
+  medium["lambda_speed"] = {{"exponent", 0.3}, {"reference_froude", 2.0}};
+  expect_collapse(medium);
 }
 
 TEST(FroudeCollapse, SameSpeedDiffersBetweenEarthAndMoon) {

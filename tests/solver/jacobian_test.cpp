@@ -162,6 +162,18 @@ TEST(ForceModelJacobian, TabulatedAlphaMatchesCentralDifferenceQuotient) {
   std::printf("[ table ] worst relative difference %.2e over %d rows\n", c.worst, c.rows);
 }
 
+TEST(ForceModelJacobian, SpeedDependentLambdaMatchesCentralDifferenceQuotient) {
+  ScaledMedium med = generic_medium();
+  med.pi_i = 0.6;  // a strong inertial term, so that its slope matters in every row
+  med.lambda_exponent = 0.3;
+  med.inv_lambda_reference = 1.0 / 1.5;
+  const DrftForceModel m(med, ForceModelOptions{});
+  const Check c = compare_with_quotient(m, random_states(300, 7));
+  EXPECT_GT(c.rows, 700);
+  EXPECT_LT(c.worst, 1e-6);
+  std::printf("[ lambda(u) ] worst relative difference %.2e over %d rows\n", c.worst, c.rows);
+}
+
 TEST(ForceModelJacobian, ValueIsTheResultant) {
   for (const ForceModelOptions& o : {ForceModelOptions{}, polygon_options()}) {
     const DrftForceModel m(generic_medium(), o);

@@ -48,6 +48,9 @@ struct Calibration {
   calib::FourierFit full;
   calib::LambdaFit lambda;
   std::vector<calib::LambdaRun> lambda_runs;
+  calib::LambdaPowerFit lambda_power;  // lambda(Fr) from the same runs
+  bool has_speed_medium = false;
+  Medium speed_medium;                 // the Fourier medium with lambda(u) (medium_lambda_speed.json)
   double alpha_z_0_90_npm3 = 0.0, alpha_z_0_90_se_npm3 = 0.0;  // measured (grid run), NaN if absent
   nlohmann::json checks;           // speed halving, wall, gravity, inertial-number summary
   Medium medium;                   // Fourier (generic) medium

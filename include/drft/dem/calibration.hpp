@@ -153,6 +153,21 @@ struct LambdaFit {
 // Weighted (1/se^2) least squares through the origin of excess on v^2.
 LambdaFit fit_lambda(const std::vector<LambdaRun>& runs, double bulk_density_kgpm3);
 
+// A speed-dependent lambda, lambda(Fr) = lambda_ref (Fr / reference_froude)^-exponent, fitted to the
+// runs' own lambda_i = excess_i / (rho v_i^2) by weighted least squares of ln lambda_i on ln Fr_i
+// (weights (lambda_i / se_i)^2, the delta method). Needs >= 2 distinct Froude numbers and every
+// lambda_i > 0. reference_froude: the geometric mean of the runs' Fr (lambda_ref and the exponent are
+// then nearly uncorrelated).
+struct LambdaPowerFit {
+  double lambda_ref = 0.0, lambda_ref_se = 0.0;
+  double exponent = 0.0, exponent_se = 0.0;
+  double reference_froude = 1.0;
+  double reduced_chi2 = 0.0;         // SEs scaled by sqrt() when > 1
+  bool valid = false;
+  std::string reason;                // why not valid
+};
+LambdaPowerFit fit_lambda_power(const std::vector<LambdaRun>& runs, double bulk_density_kgpm3);
+
 // ---------------------------------------------------------------------------
 // Several independently settled beds
 // ---------------------------------------------------------------------------

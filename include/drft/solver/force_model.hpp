@@ -40,7 +40,10 @@ struct Resultant {
 struct ScaledMedium {
   AlphaModel alpha;          // alpha0 [kg/m^3]
   double alpha_scale = 0;    // R^2 / m [m^3/kg]: alpha0 * alpha_scale is dimensionless (Pi_q per unit alpha)
-  double pi_i = 0;           // lambda rho R^2 / m
+  double pi_i = 0;           // lambda rho R^2 / m (lambda at the reference speed when speed-dependent)
+  // Speed-dependent lambda: lambda (u / u_ref)^-lambda_exponent with u = v_n / sqrt(g R) (0: constant).
+  double lambda_exponent = 0;
+  double inv_lambda_reference = 1;  // 1 / u_ref
   double inv_inertia = 2.0;  // m R^2 / I = 1 / k
 };
 ScaledMedium scale_medium(const Medium& medium, const Projectile& p);

@@ -27,6 +27,11 @@ struct Medium {
   std::string name;
   AlphaModel alpha;                  // gravity-normalised alpha0(beta, gamma) [kg/m^3]
   double lambda = 1.0;               // inertial coefficient of the lambda rho v_n^2 term [-]
+  // Speed-dependent lambda (`lambda_speed` in the file): lambda(u) = lambda (u / lambda_reference_froude)
+  // ^ -lambda_exponent, u = v_n / sqrt(g R) the element's normal speed in Froude units; exponent 0
+  // (the default) is the constant lambda. Froude-invariant, so Froude scaling stays exact.
+  double lambda_exponent = 0.0;       // [-], in [0, 1]
+  double lambda_reference_froude = 1.0;  // u at which lambda(u) = lambda [-]
   double bulk_density_kgpm3 = 2000;  // bulk density rho of the bed [kg/m^3]
   ProjectileConvention projectile_convention = ProjectileConvention::PerMetre;
   nlohmann::json provenance = nlohmann::json::object();  // where the numbers come from
