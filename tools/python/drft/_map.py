@@ -69,31 +69,37 @@ class MapResult:
         One panel per gravity (x: Fr or axis_keys[0], y: angle or axis_keys[1]); with `ax` (one Axes
         or a sequence of them, one per gravity) draws there instead of a new figure.
         """
-        import matplotlib.pyplot as plt
-        from matplotlib.colors import ListedColormap, BoundaryNorm
-
-        n = self.codes.shape[0]
-        if ax is None:
-            fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.8), squeeze=False, constrained_layout=True)
-            axes = list(axes[0])
-        else:
-            axes = list(ax) if hasattr(ax, "__len__") else [ax]
-            fig = axes[0].figure
-        cmap = ListedColormap(CODE_COLOURS)
-        norm = BoundaryNorm(np.arange(-0.5, len(CODE_COLOURS) + 0.5), cmap.N)
-        x_label = self.axis_keys[0] if self.axis_keys else "Froude number Fr"
-        y_label = self.axis_keys[1] if self.axis_keys else "launch angle [deg]"
-        for g, a in enumerate(axes[:n]):
-            a.pcolormesh(_edges(self.froude), _edges(self.angle_deg), self.codes[g], cmap=cmap, norm=norm)
-            a.set_xlabel(x_label)
-            a.set_ylabel(y_label)
-            if title:
-                a.set_title(f"{self.gravity_labels[g]}  g = {self.gravities_mps2[g]:.4g} m/s^2", fontsize=9)
-        return fig
+        titles = [f"{label}  g = {g:.4g} m/s^2" for label, g in zip(self.gravity_labels, self.gravities_mps2)]
+        return plot_codes(self.codes, self.froude, self.angle_deg, titles if title else None,
+                          self.axis_keys[0] if self.axis_keys else "Froude number Fr",
+                          self.axis_keys[1] if self.axis_keys else "launch angle [deg]", ax)
 
     def __repr__(self):
         shape = "x".join(str(s) for s in self.codes.shape)
         return f"MapResult({shape} (gravity, angle, Fr), agreement {100 * self.agreement:.2f} %)"
+
+
+def plot_codes(codes, x, y, titles, x_label, y_label, ax=None):
+    """Cell codes (panel, y, x) in map.png's colours, one matplotlib panel each; returns the figure."""
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+
+    n = codes.shape[0]
+    if ax is None:
+        fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.8), squeeze=False, constrained_layout=True)
+        axes = list(axes[0])
+    else:
+        axes = list(ax) if hasattr(ax, "__len__") else [ax]
+        fig = axes[0].figure
+    cmap = ListedColormap(CODE_COLOURS)
+    norm = BoundaryNorm(np.arange(-0.5, len(CODE_COLOURS) + 0.5), cmap.N)
+    for g, a in enumerate(axes[:n]):
+        a.pcolormesh(_edges(x), _edges(y), codes[g], cmap=cmap, norm=norm)
+        a.set_xlabel(x_label)
+        a.set_ylabel(y_label)
+        if titles:
+            a.set_title(titles[g], fontsize=9)
+    return fig
 
 
 def _edges(centres):

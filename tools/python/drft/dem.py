@@ -16,7 +16,7 @@ import numpy as np
 
 from . import _drft
 from ._config import as_doc, override_lists
-from ._map import CODE_COLOURS, CODE_NAMES, _edges
+from ._map import plot_codes
 from ._progress import progress_callback
 
 
@@ -135,25 +135,8 @@ class DemMapResult:
 
     def plot(self, ax=None, title=True):
         """Draw the cells in map.png's colours with matplotlib (mixed cells grey); returns the figure."""
-        import matplotlib.pyplot as plt
-        from matplotlib.colors import BoundaryNorm, ListedColormap
-
-        n = self.codes.shape[0]
-        if ax is None:
-            fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.8), squeeze=False, constrained_layout=True)
-            axes = list(axes[0])
-        else:
-            axes = list(ax) if hasattr(ax, "__len__") else [ax]
-            fig = axes[0].figure
-        cmap = ListedColormap(CODE_COLOURS)
-        norm = BoundaryNorm(np.arange(-0.5, len(CODE_COLOURS) + 0.5), cmap.N)
-        for g, a in enumerate(axes[:n]):
-            a.pcolormesh(_edges(self.froude), _edges(self.angle_deg), self.codes[g], cmap=cmap, norm=norm)
-            a.set_xlabel("Froude number Fr")
-            a.set_ylabel("launch angle [deg]")
-            if title:
-                a.set_title(self.gravity_labels[g], fontsize=9)
-        return fig
+        return plot_codes(self.codes, self.froude, self.angle_deg, self.gravity_labels if title else None,
+                          "Froude number Fr", "launch angle [deg]", ax)
 
     def __repr__(self):
         shape = "x".join(str(s) for s in self.case_codes.shape)
