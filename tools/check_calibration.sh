@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Re-make a shipped calibrated medium from scratch and compare it with the shipped file.
-#   tools/check_calibration.sh                       data/configs/calibrate_default.json vs data/media/dem2d_default.json
+#   tools/check_calibration.sh                       data/configs/calibrate_sphere.json vs data/media/dem2d_sphere.json
 #   tools/check_calibration.sh CONFIG MEDIUM [-j N]  any config / medium pair
 # The calibration runs in a fresh work directory (no --resume), so every bed and plate run is recomputed.
 # Everything in the two files must be equal except the run's own record (provenance.metadata: versions,
@@ -8,8 +8,8 @@
 # usage, 3 when the calibration itself fails. Needs a built drft (tools/build.sh) and python3.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-config="$root/data/configs/calibrate_default.json"
-shipped="$root/data/media/dem2d_default.json"
+config="$root/data/configs/calibrate_sphere.json"
+shipped="$root/data/media/dem2d_sphere.json"
 if [ $# -ge 2 ] && [ "${1#-}" = "$1" ]; then config="$1"; shipped="$2"; shift 2; fi
 case "${1:-}" in -h|--help) sed -n '2,8p' "$0"; exit 0 ;; esac
 drft="${DRFT_BIN:-${DRFT_BUILD_DIR:-$root/build}/drft}"

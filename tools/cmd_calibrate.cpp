@@ -112,7 +112,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--dry-run", opts->dry_run, "Read and check the config, say what would run, run and write nothing");
   cmd->footer(
       "Example:\n  drft calibrate data/configs/calibrate_quick.json -o out/medium_quick.json --resume\n"
-      "  (the shipped data/media/dem2d_default.json is the output of calibrate_default.json; do not overwrite it)\n"
+      "  (the shipped data/media/dem2d_sphere.json is the output of calibrate_sphere.json; do not overwrite it)\n"
       "Exit status: 0 success, 2 bad usage or config (the message names the JSON path), 3 runtime failure.");
   cmd->callback([opts, &exit_code]() {
     const InterruptScope on_sigint;  // SIGINT/SIGTERM stop the calibration cleanly (cli_interrupt.hpp)

@@ -4,7 +4,7 @@
 # of outcomes and maximum depths.
 #   tools/validate_calibration.sh BED.bed [--medium FILE] [--also FILE] [--out DIR]
 #     BED       a bed of the calibration's material, e.g. WORK/bed_main.bed of `drft calibrate`
-#     --medium  the medium of the DRFT column (default data/media/dem2d_default.json)
+#     --medium  the medium of the DRFT column (default data/media/dem2d_sphere.json)
 #     --also    a second medium for extra DRFT columns, e.g. WORK/alpha_table_medium.json (raw table)
 #     --out     output directory (default out/validation): one sub-directory per case and model, table.md
 # The DRFT projectile uses the DEM projectile's sphere mass (docs/calibration.md section 2); the DEM side
@@ -13,7 +13,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 usage() { sed -n '2,12p' "$0"; }
-bed="" medium="$root/data/media/dem2d_default.json" also="" out="out/validation"
+bed="" medium="$root/data/media/dem2d_sphere.json" also="" out="out/validation"
 while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;

@@ -1,5 +1,5 @@
 """The same impact in grains (2D DEM) and in the continuum (DRFT with the medium calibrated from
-that DEM material, data/media/dem2d_default.json): outcome, depth and path side by side.
+that DEM material, data/media/dem2d_sphere.json): outcome, depth and path side by side.
 
     PYTHONPATH=build/python python3 docs/examples/dem_vs_drft.py [OUT_DIR]
 
@@ -32,7 +32,7 @@ def main(out_dir):
     print(f"bed: {bed.summary['bed']['grains']} grains, {bed.summary['bed']['depth_m'] * 1e3:.1f} mm deep")
     dem = drft.dem.impact(CONFIGS / "dem_impact_paper.json", out=out / "dem_impact", bed=bed.bed_path, **LAUNCH)
     given = dem.summary["inputs"]
-    continuum = drft.run(CONFIGS / "paper_example.json", medium=str(ROOT / "data/media/dem2d_default.json"),
+    continuum = drft.run(CONFIGS / "paper_example.json", medium=str(ROOT / "data/media/dem2d_sphere.json"),
                          unset=["projectile.density_kgpm3"], **LAUNCH,
                          **{"projectile.radius_m": given["radius_m"],
                             "projectile.mass_per_length_kgpm": given["mass_per_length_kgpm"],

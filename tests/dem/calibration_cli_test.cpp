@@ -157,8 +157,8 @@ TEST_F(CalibrationCli, CalibratedMediumGetsTheSphereMassOrStops) {
 // config gives is the one recorded in the medium's provenance, and the medium loads in the solver.
 TEST(ShippedCalibration, MediumRecordsTheShippedConfigAndLoads) {
   const std::string src = DRFT_SOURCE_DIR;
-  const json config = read_json(src + "/data/configs/calibrate_default.json");
-  const json medium = read_json(src + "/data/media/dem2d_default.json");
+  const json config = read_json(src + "/data/configs/calibrate_sphere.json");
+  const json medium = read_json(src + "/data/media/dem2d_sphere.json");
   const json& prov = medium.at("provenance");
   EXPECT_EQ(prov.at("calibration_name"), config.at("name"));
   for (const auto& [key, value] : config.at("plate").items()) {
@@ -183,7 +183,7 @@ TEST(ShippedCalibration, MediumRecordsTheShippedConfigAndLoads) {
 
   const fs::path out = fs::temp_directory_path() / ("drft_shipped_medium_" + std::to_string(::getpid()));
   const CliRun r = drft("run " + cfg("paper_example.json") + " -o " + out.string() +
-                        " --set medium=" + src + "/data/media/dem2d_default.json --set launch.froude=5 -q");
+                        " --set medium=" + src + "/data/media/dem2d_sphere.json --set launch.froude=5 -q");
   EXPECT_EQ(r.status, 0) << r.err;
   fs::remove_all(out);
 }

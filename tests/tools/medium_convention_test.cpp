@@ -38,7 +38,7 @@ std::string scratch(const std::string& name) {
 
 std::string src(const std::string& rel) { return std::string(DRFT_SOURCE_DIR) + "/" + rel; }
 std::string example() { return src("data/configs/paper_example.json"); }
-std::string sphere_medium() { return src("data/media/dem2d_default.json"); }  // shipped, sphere_monolayer
+std::string sphere_medium() { return src("data/media/dem2d_sphere.json"); }  // shipped, sphere_monolayer
 
 // FNV-1a 64 of the bytes, written out here rather than taken from the code under test.
 std::string fnv1a64(const std::string& bytes) {
@@ -148,7 +148,7 @@ TEST(MediumConvention, BareMassWithSphereMediumExitsTwoNamingTheKey) {
   char converted[32];
   std::snprintf(converted, sizeof converted, "%.6g", 4.0 / 3.0 * kR * 0.5128);  // 0.00552457
   for (const std::string want :
-       {std::string("projectile.mass_per_length_kgpm = 0.5128: medium \"dem2d_default\""),
+       {std::string("projectile.mass_per_length_kgpm = 0.5128: medium \"dem2d_sphere\""),
         std::string("projectile_convention \"sphere_monolayer\""),
         std::string("set projectile.mass_convention = \"sphere_monolayer\""), std::string("or \"per_metre\""),
         std::string("4/3 R m = ") + converted + " kg", std::string("projectile.density_kgpm3")}) {

@@ -71,7 +71,7 @@ json gravity(Draw& d) {
 json drft_run_config(Draw& d) {
   json c;
   c["gravity"] = gravity(d);
-  c["medium"] = d.pick(std::vector<std::string>{"generic_li2013", "dem2d_default"});
+  c["medium"] = d.pick(std::vector<std::string>{"generic_li2013", "dem2d_sphere"});
   c["projectile"] = {{"radius_m", d.log_uniform(1e-4, 99.0)}, {"inertia_factor", d.uniform(0.01, 1.0)}};
   if (d.chance(0.5)) c["projectile"]["density_kgpm3"] = d.log_uniform(1.0, 9.9e5);
   c["launch"] = {{"angle_deg", d.uniform(0.01, 90.0)}};
