@@ -42,6 +42,7 @@ ArcFeatures arc_features(double vx, double vz, double omega, double psi_v, doubl
   if (inertial) {  // v_n = v_c cos(psi - psi_v) = 0
     f.kink[f.n_kinks++] = psi_v + kPi / 2;
     f.kink[f.n_kinks++] = psi_v - kPi / 2;
+    f.n_normal_kinks = 2;
   }
   if (omega == 0.0) return f;  // uniform element velocity: nothing but the smooth part
   // Element velocity (vx - omega sin psi, vz + omega cos psi); speed^2 = vc^2 + omega^2 - 2 omega vc sin(psi - psi_v).
@@ -77,12 +78,8 @@ std::vector<double> entire_half_widths(int n_max) {
   return hw;
 }
 
-int piece_order(const ArcFeatures& f, const double* entire_hw, const double* pole_rho, double lo, double hi,
-                int min_order, int full) {
-  if (!f.reducible) return full;
-  for (int k = 0; k < f.n_kinks; ++k) {
-    if (inside(f.kink[k], lo, hi)) return full;
-  }
+static int smooth_order(const ArcFeatures& f, const double* entire_hw, const double* pole_rho, double lo, double hi,
+                 int min_order, int full) {
   const double mid = 0.5 * (lo + hi), hw = 0.5 * (hi - lo);
   int n = std::min(min_order, full);
   while (n < full && hw > entire_hw[n]) ++n;
@@ -93,6 +90,32 @@ int piece_order(const ArcFeatures& f, const double* entire_hw, const double* pol
     while (n < full && rho < pole_rho[n]) ++n;
   }
   return n;
+}
+
+int piece_order(const ArcFeatures& f, const double* entire_hw, const double* pole_rho, double lo, double hi,
+                int min_order, int full) {
+  if (!f.reducible) return full;
+  for (int k = 0; k < f.n_kinks; ++k) {
+    if (inside(f.kink[k], lo, hi)) return full;
+  }
+  return smooth_order(f, entire_hw, pole_rho, lo, hi, min_order, full);
+}
+
+bool split_order(const ArcFeatures& f, const double* entire_hw, const double* pole_rho, double lo, double hi,
+                 int min_order, int full, int& k, double& m, int& n_lo, int& n_hi) {
+  if (!f.reducible) return false;
+  k = -1;
+  for (int j = 0; j < f.n_kinks; ++j) {
+    if (!inside(f.kink[j], lo, hi)) continue;
+    if (j >= f.n_normal_kinks || k >= 0) return false;  // another kink, or both normal ones (wider than pi)
+    k = j;
+  }
+  if (k < 0) return false;
+  m = std::floor((lo - f.kink[k]) / kTwoPi + 1.0);  // as in inside(): the copy strictly inside
+  const double cut = f.kink[k] + kTwoPi * m;
+  n_lo = smooth_order(f, entire_hw, pole_rho, lo, cut, min_order, full);
+  n_hi = smooth_order(f, entire_hw, pole_rho, cut, hi, min_order, full);
+  return true;
 }
 
 }  // namespace drft::detail

@@ -22,6 +22,9 @@ struct ArcFeatures {
   bool reducible = true;  // false: the full rules everywhere (slow states, below 20 v_reg)
   double kink[8] = {};  // angles [rad] of the kinks
   int n_kinks = 0;
+  // The first n_normal_kinks kinks are those of v_n = 0 (psi_v + pi/2, then psi_v - pi/2), the middles
+  // of the transition pieces, where a piece may be split (split_order); the others force the full rule.
+  int n_normal_kinks = 0;
   bool pole = false;    // a branch point at pole_re +- i pole_im
   double pole_re = 0, pole_im = 0;
 };
@@ -39,5 +42,12 @@ std::vector<double> pole_rho_minima(int n_max);
 // (full when a kink lies inside).
 int piece_order(const ArcFeatures& f, const double* entire_hw, const double* pole_rho, double lo, double hi,
                 int min_order, int full);
+
+// A transition piece [lo, hi] split at the v_n = 0 kink (normal kink k, at cut = kink[k] + 2 pi m strictly
+// inside, no other kink inside): the points of each side, for the bounds entire_hw of the smooth part
+// and pole_rho of the branch point, at least min_order each; returns false (no split) when the piece
+// holds no such kink, another kink, or f is not reducible.
+bool split_order(const ArcFeatures& f, const double* entire_hw, const double* pole_rho, double lo, double hi,
+                 int min_order, int full, int& k, double& m, int& n_lo, int& n_hi);
 
 }  // namespace drft::detail

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <gsl/gsl_integration.h>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "drft/common/error.hpp"
 #include "drft/common/gsl_errors.hpp"
@@ -160,10 +165,15 @@ struct DrftForceModel::Kernel {
 
   Load arc(const State& s) const;
   // transition: a thin transition piece (its rule); leading: every point of the part leads.
-  void integrate_arc(const State& s, const Arc<T>& part, const detail::ArcFeatures& features, bool transition,
-                     bool leading, Load& r) const;
-  int order(const Arc<T>& part, const detail::ArcFeatures& features, bool transition) const;
+  // One submerged part of a piece, split at the kinks inside it where that needs fewer points.
+  void integrate_part(const State& s, const Arc<T>& part, const T& psi_v, const detail::ArcFeatures& features,
+                      bool transition, bool leading, Load& r) const;
+  void integrate_arc(const State& s, const Arc<T>& part, const GaussRule& rule, bool leading, Load& r) const;
   void add_node(const State& s, const T& c, const T& sn, const T& len, bool leading, Load& r) const;
+  // The two nodes psi = mid +- offset of a symmetric pair (cos = a -+ b, sin = p +- q), with the same
+  // operations and the same order of the sums as two add_node calls, in the two lanes of SSE2
+  // registers (doubles with the Fourier alpha only; the same result bit for bit).
+  void add_node_pair(const State& s, double a, double b, double p, double q, double len, bool leading, Load& r) const;
   Load polygon(const State& s) const;
   void add_segment(const State& s, T ax, T az, T bx, T bz, const T& nx, const T& nz, Load& r) const;
 };
@@ -204,32 +214,63 @@ typename DrftForceModel::Kernel<T>::Load DrftForceModel::Kernel<T>::arc(const St
     Arc<T> parts[3];
     const int n_parts = intersect(submerged, pieces[p], parts);
     for (int q = 0; q < n_parts; ++q) {
-      integrate_arc(s, parts[q], features, p > 0, p == 0 && first_leads, r);  // pieces 1, 2: transitions
+      integrate_part(s, parts[q], psi_v, features, p > 0, p == 0 && first_leads, r);  // pieces 1, 2: transitions
     }
   }
   return r;
 }
 
 template <class T>
-int DrftForceModel::Kernel<T>::order(const Arc<T>& part, const detail::ArcFeatures& features, bool transition) const {
+void DrftForceModel::Kernel<T>::integrate_part(const State& s, const Arc<T>& part, const T& psi_v,
+                                               const detail::ArcFeatures& features, bool transition, bool leading,
+                                               Load& r) const {
   const int full = std::max(1, transition ? m.opt_.transition_order : m.opt_.order);
-  if (!m.opt_.adaptive_order) return full;
+  const auto rule = [&](int n) -> const GaussRule& { return m.rules_[static_cast<std::size_t>(n)]; };
+  if (!m.opt_.adaptive_order) {
+    integrate_arc(s, part, rule(full), leading, r);
+    return;
+  }
+  const double* hw_max = m.entire_half_width_.data();
+  const double* rho_min = m.pole_rho_.data();
+  const double lo = value(part.lo), hi = value(part.hi);
+  int k = 0, n_lo = 0, n_hi = 0;
+  double turns = 0;
+  // A transition piece holds the kink of the inertial term at v_n = 0 in its middle: split there, each
+  // side is smooth. Its integrand is the cubic leading weight times v_n^2 (degree 5 across the side)
+  // or times the depth, so at least 3 points, and one point of each side's rule is kept for that
+  // polynomial: the bound of the smooth part is the one of n - 1 points (split_half_width_).
+  if (transition && detail::split_order(features, m.split_half_width_.data(), rho_min, lo, hi, 3, full, k, turns,
+                                        n_lo, n_hi) &&
+      n_lo + n_hi <= full) {
+    // The cut moves with psi_v (the same value as the kink's), so the Jacobian sees it move.
+    const T cut = (psi_v + (k == 0 ? kPi / 2 : -kPi / 2)) + kTwoPi * turns;
+    integrate_arc(s, {part.lo, cut}, rule(n_lo), leading, r);
+    integrate_arc(s, {cut, part.hi}, rule(n_hi), leading, r);
+    return;
+  }
   // At least degree 5 (main piece) or 7 (transitions: the cubic leading weight times the depth and
   // v_n^2 terms) integrated exactly.
-  return detail::piece_order(features, m.entire_half_width_.data(), m.pole_rho_.data(), value(part.lo),
-                             value(part.hi), transition ? 4 : 3, full);
+  integrate_arc(s, part, rule(detail::piece_order(features, hw_max, rho_min, lo, hi, transition ? 4 : 3, full)),
+                leading, r);
 }
 
 template <class T>
-void DrftForceModel::Kernel<T>::integrate_arc(const State& s, const Arc<T>& part, const detail::ArcFeatures& features,
-                                              bool transition, bool leading, Load& r) const {
-  using std::cos;
-  using std::sin;
+void DrftForceModel::Kernel<T>::integrate_arc(const State& s, const Arc<T>& part, const GaussRule& rule, bool leading,
+                                              Load& r) const {
   const T mid = 0.5 * (part.lo + part.hi), hw = 0.5 * (part.hi - part.lo);
-  const GaussRule& rule = m.rules_[static_cast<std::size_t>(order(part, features, transition))];
   T cm, sm;
   sincos_of(mid, sm, cm);  // |mid| < 3 pi
   if (rule.w_centre > 0) add_node(s, cm, sm, hw * rule.w_centre, leading, r);
+  if constexpr (std::is_same_v<T, double>) {
+    if (m.paired_) {
+      for (std::size_t i = 0; i < rule.x.size(); ++i) {
+        double co, so;
+        sincos_of(hw * rule.x[i], so, co);
+        add_node_pair(s, cm * co, sm * so, sm * co, cm * so, hw * rule.w[i], leading, r);
+      }
+      return;
+    }
+  }
   for (std::size_t i = 0; i < rule.x.size(); ++i) {
     // psi = mid +- hw x_i by angle addition: one sincos per symmetric pair.
     T co, so;
@@ -251,6 +292,91 @@ void DrftForceModel::Kernel<T>::add_node(const State& s, const T& c, const T& sn
   r.fx += fx;
   r.fz += fz;
   r.torque += c * fz - sn * fx;
+}
+
+template <class T>
+void DrftForceModel::Kernel<T>::add_node_pair(const State& s, double a, double b, double p, double q, double len,
+                                              bool leading, Load& r) const {
+#if defined(__SSE2__)
+  // Lane 0: psi = mid + offset (cos a - b, sin p + q); lane 1: mid - offset (a + b, p - q).
+  const __m128d c = _mm_setr_pd(a - b, a + b), sn = _mm_setr_pd(p + q, p - q);
+  const double v_reg = m.opt_.v_reg;
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), sign_bit = _mm_set1_pd(-0.0);
+  auto neg = [&](__m128d x) { return _mm_xor_pd(x, sign_bit); };  // -x, signed zeros included
+  auto select = [](__m128d mask, __m128d x, __m128d y) { return _mm_or_pd(_mm_and_pd(mask, x), _mm_andnot_pd(mask, y)); };
+  const __m128d depth = _mm_add_pd(_mm_set1_pd(s.z), sn);
+  const __m128d om = _mm_set1_pd(s.omega);
+  const __m128d vx = _mm_sub_pd(_mm_set1_pd(s.vx), _mm_mul_pd(om, sn));
+  const __m128d vz = _mm_add_pd(_mm_set1_pd(s.vz), _mm_mul_pd(om, c));
+  const __m128d vn = _mm_add_pd(_mm_mul_pd(vx, c), _mm_mul_pd(vz, sn));
+  __m128d w = one;
+  if (!leading) {
+    if (v_reg <= 0) {
+      w = _mm_and_pd(_mm_cmpgt_pd(vn, zero), one);
+    } else {
+      const __m128d u = _mm_div_pd(_mm_add_pd(vn, _mm_set1_pd(v_reg)), _mm_set1_pd(2.0 * v_reg));
+      const __m128d cubic = _mm_mul_pd(_mm_mul_pd(u, u), _mm_sub_pd(_mm_set1_pd(3.0), _mm_mul_pd(_mm_set1_pd(2.0), u)));
+      w = select(_mm_cmple_pd(u, zero), zero, select(_mm_cmpge_pd(u, one), one, cubic));
+    }
+  }
+  // Lanes that add nothing: above the surface, or weight 0 (add_node returns or adds zeros).
+  const __m128d live = _mm_and_pd(_mm_cmpnle_pd(depth, zero), _mm_cmpneq_pd(w, zero));
+  if (_mm_movemask_pd(live) == 0) return;
+  const __m128d speed = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vz, vz)));
+  __m128d ramp = one;
+  if (v_reg > 0) {
+    const __m128d u = _mm_div_pd(speed, _mm_set1_pd(v_reg));
+    ramp = select(_mm_cmpge_pd(speed, _mm_set1_pd(v_reg)), one, _mm_mul_pd(u, _mm_sub_pd(_mm_set1_pd(2.0), u)));
+  }
+  // Li angles (li_angles_of): the mirror sign, the double angle of the normal, the velocity direction.
+  const __m128d minus_one = _mm_set1_pd(-1.0);
+  const __m128d sign = select(_mm_cmpgt_pd(vx, zero), one,
+                              select(_mm_cmplt_pd(vx, zero), minus_one, select(_mm_cmplt_pd(c, zero), minus_one, one)));
+  const __m128d c2b = _mm_sub_pd(_mm_mul_pd(sn, sn), _mm_mul_pd(c, c));
+  const __m128d s2b = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_set1_pd(2.0), sign), c), sn);
+  const __m128d moving = _mm_cmpgt_pd(speed, zero);
+  const __m128d inv = _mm_div_pd(one, select(moving, speed, one));
+  const __m128d abs_vx = select(_mm_cmplt_pd(vx, zero), neg(vx), vx);
+  const __m128d cg = select(moving, _mm_mul_pd(abs_vx, inv), one);
+  const __m128d sg = select(moving, _mm_mul_pd(vz, inv), zero);
+  auto fold = [&](const std::array<double, 9>& k) {
+    auto K = [&](int i) { return _mm_set1_pd(k[static_cast<std::size_t>(i)]); };
+    const __m128d t0 = _mm_add_pd(_mm_add_pd(K(0), _mm_mul_pd(K(1), c2b)), _mm_mul_pd(K(2), s2b));
+    const __m128d t1 = _mm_add_pd(_mm_add_pd(K(3), _mm_mul_pd(K(4), c2b)), _mm_mul_pd(K(5), s2b));
+    const __m128d t2 = _mm_add_pd(_mm_add_pd(K(6), _mm_mul_pd(K(7), c2b)), _mm_mul_pd(K(8), s2b));
+    return _mm_add_pd(_mm_add_pd(t0, _mm_mul_pd(cg, t1)), _mm_mul_pd(sg, t2));
+  };
+  const __m128d alx = fold(m.med_.alpha.poly_x()), alz = fold(m.med_.alpha.poly_z());
+  const __m128d lenv = _mm_set1_pd(len);
+  const __m128d k = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_mul_pd(w, ramp), _mm_set1_pd(m.med_.alpha_scale)), depth), lenv);
+  const __m128d rft = _mm_and_pd(_mm_cmpgt_pd(ramp, zero), _mm_cmpgt_pd(depth, zero));
+  __m128d fx = select(rft, _mm_mul_pd(_mm_mul_pd(neg(sign), alx), k), zero);
+  __m128d fz = select(rft, _mm_mul_pd(neg(alz), k), zero);
+  if (m.med_.pi_i > 0) {
+    const __m128d ki = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_mul_pd(w, _mm_set1_pd(m.med_.pi_i)), vn), vn), lenv);
+    const __m128d pushing = _mm_cmpgt_pd(vn, zero);
+    fx = _mm_add_pd(fx, select(pushing, _mm_mul_pd(neg(ki), c), zero));
+    fz = _mm_add_pd(fz, select(pushing, _mm_mul_pd(neg(ki), sn), zero));
+  } else {
+    fx = _mm_add_pd(fx, zero);
+    fz = _mm_add_pd(fz, zero);
+  }
+  const __m128d tq = _mm_sub_pd(_mm_mul_pd(c, fz), _mm_mul_pd(sn, fx));
+  alignas(16) double fxa[2], fza[2], tqa[2];
+  _mm_store_pd(fxa, fx);
+  _mm_store_pd(fza, fz);
+  _mm_store_pd(tqa, tq);
+  const int lanes = _mm_movemask_pd(live);
+  for (int j = 0; j < 2; ++j) {
+    if (!(lanes & (1 << j))) continue;  // as add_node: nothing added for a node above the surface or of weight 0
+    r.fx += fxa[j];
+    r.fz += fza[j];
+    r.torque += tqa[j];
+  }
+#else
+  add_node(s, a - b, p + q, len, leading, r);
+  add_node(s, a + b, p - q, len, leading, r);
+#endif
 }
 
 template <class T>
@@ -345,12 +471,15 @@ GaussRule GaussRule::make(int order) {
 
 DrftForceModel::DrftForceModel(ScaledMedium medium, ForceModelOptions options)
     : med_(std::move(medium)), opt_(options) {
+  paired_ = opt_.paired_nodes && med_.alpha.kind() == AlphaKind::Fourier;
   const int n_max = std::max({1, opt_.order, opt_.transition_order});
   rules_.reserve(static_cast<std::size_t>(n_max) + 1);
   rules_.emplace_back();  // no 0-point rule
   for (int n = 1; n <= n_max; ++n) rules_.push_back(GaussRule::make(n));
   entire_half_width_ = detail::entire_half_widths(n_max);
   pole_rho_ = detail::pole_rho_minima(n_max);
+  split_half_width_.assign(entire_half_width_.size(), 0.0);
+  for (std::size_t n = 1; n < split_half_width_.size(); ++n) split_half_width_[n] = entire_half_width_[n - 1];
   const int sides = std::max(3, opt_.segments);
   for (int j = 0; j < 2 * sides; ++j) {
     const double a = kPi * j / sides;  // vertices at even j, side normals at odd j

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -401,6 +402,42 @@ TEST(ForceModelGaussLegendre, AdaptiveOrderKeepsTheQuadratureError) {
     within += ea <= 1e-10 * scale ? 1 : 0;
   }
   std::printf("[ adaptive order ] worst relative error %.2e, %d of 3000 states within 1e-10\n", worst, within);
+}
+
+// The paired node evaluation (two SIMD lanes) against one node at a time: the same operations in the
+// same order, so the same resultant bit for bit, on shallow, deep, fast, slow and spinning states, with and
+// without the inertial term, the regularisation and the adaptive orders.
+TEST(ForceModelGaussLegendre, PairedNodesEqualSingleNodesBitForBit) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int compared = 0;
+  for (double pi_i : {0.0, 0.3}) {
+    for (double v_reg : {0.0, 5e-3}) {
+      for (bool adaptive : {true, false}) {
+        ForceModelOptions paired, single;
+        paired.v_reg = single.v_reg = v_reg;
+        paired.adaptive_order = single.adaptive_order = adaptive;
+        single.paired_nodes = false;
+        const DrftForceModel mp(unit_medium(pi_i), paired), ms(unit_medium(pi_i), single);
+        for (int i = 0; i < 2000; ++i) {
+          ScaledState s = i % 2 == 0 ? random_state(rng) : ScaledState{};
+          if (i % 2 == 1) {  // as in AdaptiveOrderKeepsTheQuadratureError: many shallow states
+            s.z = std::pow(u(rng), 3) * 2.5 - 1.0 + 1e-4;
+            const double speed = i % 4 == 1 ? 0.05 * u(rng) : 25 * u(rng), dir = kPi * (2 * u(rng) - 1);
+            s.vx = speed * std::cos(dir);
+            s.vz = speed * std::sin(dir);
+            s.omega = (i % 3 == 0 ? 1.0 : 0.2) * speed * (2 * u(rng) - 1);
+          }
+          const Resultant a = mp.resultant(s), b = ms.resultant(s);
+          ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "z " << s.z << " v (" << s.vx << ", " << s.vz << ") omega "
+                                                     << s.omega << ": " << a.fx - b.fx << " " << a.fz - b.fz << " "
+                                                     << a.torque - b.torque;
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 16000);
 }
 
 TEST(ForceModelTrig, FastSincosMatchesTheLibrary) {
