@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "drft/common/units.hpp"
+#include "fast_trig.hpp"
 
 namespace drft::detail {
 namespace {
@@ -85,7 +86,7 @@ static int smooth_order(const ArcFeatures& f, const double* entire_hw, const dou
   while (n < full && hw > entire_hw[n]) ++n;
   if (n < full && f.pole) {
     // The branch point nearest the piece (its copies 2 pi apart): rho^(-2n) <= goal.
-    const double re = f.pole_re + kTwoPi * std::nearbyint((mid - f.pole_re) / kTwoPi);
+    const double re = f.pole_re + kTwoPi * round_to_integer((mid - f.pole_re) / kTwoPi);
     const double rho = ellipse_rho(re, f.pole_im, mid, hw);
     while (n < full && rho < pole_rho[n]) ++n;
   }

@@ -8,11 +8,20 @@
 
 namespace drft::detail {
 
+// std::nearbyint for |x| < 2^51 in the default rounding mode (to nearest, ties to even), without the
+// library call that the x86-64 baseline (no SSE4.1 roundsd) makes of it: adding and subtracting
+// 1.5 * 2^52 leaves x rounded to an integer (IEEE arithmetic: the build has no -ffast-math), and the
+// sign of x goes back on a zero result. The same value bit for bit (tested).
+inline double round_to_integer(double x) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+  return std::copysign((x + kShift) - kShift, x);
+}
+
 inline void fast_sincos(double x, double& s, double& c) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
   constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi
-  const double k = std::nearbyint(x * kTwoOverPi);
+  const double k = round_to_integer(x * kTwoOverPi);
   const double r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
   const double z = r * r;
   const double sr = r + r * z * (-1.66666666666666324348e-01 +

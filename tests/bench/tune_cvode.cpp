@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     const ImpactSpec spec = parse(set);
     ImpactSolver solver(spec);
     std::vector<double> steps, rhs, iters, setups, jacs, cpu;
-    double err = 0;
+    double err = 0, travel_err = 0;
     int diffs = 0;
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const double t0 = thread_cpu_seconds();
@@ -126,13 +126,15 @@ int main(int argc, char** argv) {
       jacs.push_back(static_cast<double>(r.stats.jac_evals));
       err = std::max(err, std::fabs(r.max_depth_over_radius - truth[i].max_depth_over_radius));
       diffs += r.outcome != truth[i].outcome;
+      travel_err = std::max(travel_err, std::fabs((r.final_state.x - r.x_at_max_depth) -
+                                                  (truth[i].final_state.x - truth[i].x_at_max_depth)));
     }
     double total = 0;
     for (double c : cpu) total += c;
     std::printf("%-40s steps %4.0f (max %5.0f) rhs %4.0f (max %5.0f) newton %4.0f setups %3.0f jac %3.0f | "
-                "cpu median %.3f ms max %.3f ms total %.3f s | depth err %.2e R, outcome diffs %d / %zu\n",
+                "cpu median %.3f ms max %.3f ms total %.3f s | depth err %.2e R, travel err %.2e R, outcome diffs %d / %zu\n",
                 set.c_str(), median(steps), maximum(steps), median(rhs), maximum(rhs), median(iters), median(setups),
-                median(jacs), median(cpu) * 1e3, maximum(cpu) * 1e3, total, err, diffs, cells.size());
+                median(jacs), median(cpu) * 1e3, maximum(cpu) * 1e3, total, err, travel_err, diffs, cells.size());
   }
   return 0;
 }

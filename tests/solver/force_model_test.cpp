@@ -440,6 +440,19 @@ TEST(ForceModelGaussLegendre, PairedNodesEqualSingleNodesBitForBit) {
   EXPECT_EQ(compared, 16000);
 }
 
+TEST(ForceModelTrig, RoundToIntegerIsNearbyintBitForBit) {
+  // Ties to even, signed zeros, and the range of the node offsets and piece midpoints (and far beyond).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> xs = {0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 0.49999999999999994, -0.49999999999999994,
+                            1e15 + 0.5, -1e15 - 0.5, 2251799813685247.5, -2251799813685247.5, 1e-300, -1e-300};
+  for (int i = 0; i < 200000; ++i) xs.push_back(u(rng) * std::pow(10.0, 16.0 * std::fabs(u(rng)) - 4.0));
+  for (double x : xs) {
+    const double a = detail::round_to_integer(x), b = std::nearbyint(x);
+    ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << x;
+  }
+}
+
 TEST(ForceModelTrig, FastSincosMatchesTheLibrary) {
   // The node offsets reach |x| <= pi (a full circle near rest); tested to 4 pi, both signs.
   double worst = 0;
