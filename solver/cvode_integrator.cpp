@@ -203,6 +203,7 @@ void CvodeIntegrator::reset(double t0, const double* y0) {
     if (m.opt.initial_step > 0) check(CVodeSetInitStep(mem, m.opt.initial_step), "CVodeSetInitStep");
     if (m.opt.bdf) {
       m.A.reset(check_ptr(SUNDenseMatrix(m.n, m.n, m.ctx.get()), "SUNDenseMatrix"));
+      if (m.opt.tuning.small_dense_solver) detail::use_lean_matrix_ops(m.A.get());
       m.LS.reset(m.opt.tuning.small_dense_solver
                      ? check_ptr(detail::make_small_dense_solver(m.n, m.ctx.get()), "make_small_dense_solver")
                      : check_ptr(SUNLinSol_Dense(m.y.get(), m.A.get(), m.ctx.get()), "SUNLinSol_Dense"));

@@ -59,6 +59,21 @@ void add_const(N_Vector x, sunrealtype b, N_Vector z) {
 }
 
 template <int N>
+void inv(N_Vector x, N_Vector z) {
+  const sunrealtype* xd = data(x);
+  sunrealtype* zd = data(z);
+  for (sunindextype i = 0, n = length<N>(z); i < n; ++i) zd[i] = 1.0 / xd[i];
+}
+
+template <int N>
+sunrealtype min_value(N_Vector x) {
+  const sunrealtype* xd = data(x);
+  sunrealtype m = xd[0];
+  for (sunindextype i = 1, n = length<N>(x); i < n; ++i) m = xd[i] < m ? xd[i] : m;
+  return m;
+}
+
+template <int N>
 sunrealtype wsqrsum(N_Vector x, N_Vector w) {
   const sunrealtype *xd = data(x), *wd = data(w);
   sunrealtype sum = 0;
@@ -106,6 +121,8 @@ void install(N_Vector_Ops ops) {
   ops->nvprod = prod<N>;
   ops->nvabs = abs_value<N>;
   ops->nvaddconst = add_const<N>;
+  ops->nvinv = inv<N>;
+  ops->nvmin = min_value<N>;
   ops->nvwrmsnorm = wrms_norm<N>;
   ops->nvwsqrsumlocal = wsqrsum<N>;
   ops->nvlinearcombination = linear_combination<N>;

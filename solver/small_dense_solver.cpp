@@ -105,6 +105,45 @@ int free_solver(SUNLinearSolver s) {
   return 0;
 }
 
+// Matrix operations of CVODE's setups on a 6 x 6 dense matrix (column-major, contiguous): the library's
+// versions go element by element through the column pointers. Same arithmetic per element.
+constexpr int kSmall = 6;
+int copy6(SUNMatrix a, SUNMatrix b) {  // b = a
+  const double* ad = SUNDenseMatrix_Data(a);
+  double* bd = SUNDenseMatrix_Data(b);
+  for (int i = 0; i < kSmall * kSmall; ++i) bd[i] = ad[i];
+  return 0;
+}
+int scale_add_identity6(sunrealtype c, SUNMatrix a) {  // a = c a + I
+  double* ad = SUNDenseMatrix_Data(a);
+  for (int i = 0; i < kSmall * kSmall; ++i) ad[i] *= c;
+  for (int i = 0; i < kSmall; ++i) ad[i * (kSmall + 1)] += 1.0;
+  return 0;
+}
+int zero6(SUNMatrix a) {
+  double* ad = SUNDenseMatrix_Data(a);
+  for (int i = 0; i < kSmall * kSmall; ++i) ad[i] = 0.0;
+  return 0;
+}
+
+SUNMatrix clone6(SUNMatrix a);
+
+}  // namespace
+
+void use_lean_matrix_ops(SUNMatrix a) {
+  if (SUNDenseMatrix_Rows(a) != kSmall || SUNDenseMatrix_Columns(a) != kSmall) return;
+  a->ops->copy = copy6;
+  a->ops->scaleaddi = scale_add_identity6;
+  a->ops->zero = zero6;
+  a->ops->clone = clone6;
+}
+
+namespace {
+SUNMatrix clone6(SUNMatrix a) {  // as SUNMatClone_Dense, the clone with these operations too
+  SUNMatrix b = SUNDenseMatrix(kSmall, kSmall, a->sunctx);
+  if (b != nullptr) use_lean_matrix_ops(b);
+  return b;
+}
 }  // namespace
 
 SUNLinearSolver make_small_dense_solver(int n, SUNContext ctx) {

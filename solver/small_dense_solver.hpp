@@ -6,10 +6,15 @@
 #pragma once
 
 #include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
 
 namespace drft::detail {
 
 // A solver for n x n dense matrices (SUNDenseMatrix); free it with SUNLinSolFree.
 SUNLinearSolver make_small_dense_solver(int n, SUNContext ctx);
+
+// Copy, zero and c A + I of a 6 x 6 SUNDenseMatrix (and of its clones, such as CVODE's saved Jacobian) as
+// single loops over the contiguous data; the same values as the library's. Other sizes are left alone.
+void use_lean_matrix_ops(SUNMatrix a);
 
 }  // namespace drft::detail

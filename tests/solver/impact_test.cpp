@@ -325,5 +325,25 @@ TEST(ImpactSolverReuse, SameAnswerAsFreshSolver) {
   }
 }
 
+// The fixed-size LU and the 6 x 6 matrix loops (tuning.small_dense_solver) against SUNDIALS' dense
+// solver and matrix operations: the same algorithm and arithmetic, so the same steps and the same
+// answer bit for bit, corners and middle of the default grid.
+TEST(ImpactSolverReuse, SmallDenseSolverEqualsTheLibraryBitForBit) {
+  ImpactSpec lean = base_spec(), library = base_spec();
+  lean.output.trajectory = library.output.trajectory = false;
+  library.solver.cvode.small_dense_solver = false;
+  ImpactSolver a(lean), b(library);
+  for (const auto& c : std::vector<std::pair<double, double>>{{3.553, 20}, {3.553, 70}, {24.87, 20}, {24.87, 70}, {10, 45}}) {
+    const ImpactResult ra = a.solve(launch(c.first, c.second)), rb = b.solve(launch(c.first, c.second));
+    EXPECT_EQ(ra.outcome, rb.outcome);
+    EXPECT_EQ(ra.stats.steps, rb.stats.steps);
+    EXPECT_EQ(ra.stats.lin_setups, rb.stats.lin_setups);
+    EXPECT_EQ(ra.max_depth_over_radius, rb.max_depth_over_radius) << c.first << " " << c.second;
+    EXPECT_EQ(ra.final_state.x, rb.final_state.x);
+    EXPECT_EQ(ra.final_state.vx, rb.final_state.vx);
+    EXPECT_EQ(ra.final_state.omega, rb.final_state.omega);
+  }
+}
+
 }  // namespace
 }  // namespace drft
