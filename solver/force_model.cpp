@@ -6,9 +6,6 @@
 
 #include <gsl/gsl_integration.h>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "drft/common/error.hpp"
 #include "drft/common/gsl_errors.hpp"
@@ -150,6 +147,62 @@ template <class T>
   return out;
 }
 
+#if defined(__GNUC__)
+#define DRFT_NODE_LANES 1
+struct NodeContext {
+  double z, vx, vz, omega;  // the state
+  double v_reg, alpha_scale, pi_i;
+  const double* kx;  // folded Fourier coefficients of alpha_x, alpha_z (9 each)
+  const double* kz;
+  bool leading;  // every node has weight 1
+};
+
+namespace lanes2 {
+typedef double V __attribute__((vector_size(16)));
+#if defined(__SSE2__)
+inline V lane_sqrt(V x) { return __builtin_ia32_sqrtpd(x); }
+#else
+inline V lane_sqrt(V x) {
+  for (int j = 0; j < 2; ++j) x[j] = std::sqrt(x[j]);
+  return x;
+}
+#endif
+#include "node_lanes.hpp"
+void loads(const NodeContext& k, const double* c, const double* sn, const double* len, double* fx, double* fz,
+           double* tq, int* live) {
+  node_loads<V, 2>(k, c, sn, len, fx, fz, tq, live);
+}
+}  // namespace lanes2
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(__clang__)
+#define DRFT_NODE_LANES_AVX 1
+#pragma GCC push_options
+#pragma GCC target("avx")
+namespace lanes4 {
+typedef double V __attribute__((vector_size(32)));
+inline V lane_sqrt(V x) { return __builtin_ia32_sqrtpd256(x); }
+#include "node_lanes.hpp"
+void loads(const NodeContext& k, const double* c, const double* sn, const double* len, double* fx, double* fz,
+           double* tq, int* live) {
+  node_loads<V, 4>(k, c, sn, len, fx, fz, tq, live);
+}
+}  // namespace lanes4
+#pragma GCC pop_options
+#endif
+#endif
+
+// Lanes for the double kernel: 4 where the processor has AVX, 2 (SSE2 or generic vectors), 1 = one
+// node at a time (add_node).
+int node_lanes_available() {
+#if defined(DRFT_NODE_LANES_AVX)
+  if (__builtin_cpu_supports("avx")) return 4;
+#endif
+#if defined(DRFT_NODE_LANES)
+  return 2;
+#else
+  return 1;
+#endif
+}
+
 }  // namespace
 
 // The force sums of arc and polygon mode for a scalar type T (double, or Dual5 for the Jacobian).
@@ -170,10 +223,11 @@ struct DrftForceModel::Kernel {
                       bool transition, bool leading, Load& r) const;
   void integrate_arc(const State& s, const Arc<T>& part, const GaussRule& rule, bool leading, Load& r) const;
   void add_node(const State& s, const T& c, const T& sn, const T& len, bool leading, Load& r) const;
-  // The two nodes psi = mid +- offset of a symmetric pair (cos = a -+ b, sin = p +- q), with the same
-  // operations and the same order of the sums as two add_node calls, in the two lanes of SSE2
-  // registers (doubles with the Fourier alpha only; the same result bit for bit).
-  void add_node_pair(const State& s, double a, double b, double p, double q, double len, bool leading, Load& r) const;
+  // The symmetric pairs of a piece of centre (cm, sm) and half-width hw, m.lanes_ nodes at a time in
+  // SIMD lanes (node_lanes.hpp; doubles with the Fourier alpha): the same loads as add_node, added in
+  // the same order, so the same sums bit for bit.
+  void add_pairs_in_lanes(const State& s, double cm, double sm, double hw, const GaussRule& rule, bool leading,
+                          Load& r) const;
   Load polygon(const State& s) const;
   void add_segment(const State& s, T ax, T az, T bx, T bz, const T& nx, const T& nz, Load& r) const;
 };
@@ -262,12 +316,8 @@ void DrftForceModel::Kernel<T>::integrate_arc(const State& s, const Arc<T>& part
   sincos_of(mid, sm, cm);  // |mid| < 3 pi
   if (rule.w_centre > 0) add_node(s, cm, sm, hw * rule.w_centre, leading, r);
   if constexpr (std::is_same_v<T, double>) {
-    if (m.paired_) {
-      for (std::size_t i = 0; i < rule.x.size(); ++i) {
-        double co, so;
-        sincos_of(hw * rule.x[i], so, co);
-        add_node_pair(s, cm * co, sm * so, sm * co, cm * so, hw * rule.w[i], leading, r);
-      }
+    if (m.lanes_ > 1) {
+      add_pairs_in_lanes(s, cm, sm, hw, rule, leading, r);
       return;
     }
   }
@@ -295,87 +345,52 @@ void DrftForceModel::Kernel<T>::add_node(const State& s, const T& c, const T& sn
 }
 
 template <class T>
-void DrftForceModel::Kernel<T>::add_node_pair(const State& s, double a, double b, double p, double q, double len,
-                                              bool leading, Load& r) const {
-#if defined(__SSE2__)
-  // Lane 0: psi = mid + offset (cos a - b, sin p + q); lane 1: mid - offset (a + b, p - q).
-  const __m128d c = _mm_setr_pd(a - b, a + b), sn = _mm_setr_pd(p + q, p - q);
-  const double v_reg = m.opt_.v_reg;
-  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), sign_bit = _mm_set1_pd(-0.0);
-  auto neg = [&](__m128d x) { return _mm_xor_pd(x, sign_bit); };  // -x, signed zeros included
-  auto select = [](__m128d mask, __m128d x, __m128d y) { return _mm_or_pd(_mm_and_pd(mask, x), _mm_andnot_pd(mask, y)); };
-  const __m128d depth = _mm_add_pd(_mm_set1_pd(s.z), sn);
-  const __m128d om = _mm_set1_pd(s.omega);
-  const __m128d vx = _mm_sub_pd(_mm_set1_pd(s.vx), _mm_mul_pd(om, sn));
-  const __m128d vz = _mm_add_pd(_mm_set1_pd(s.vz), _mm_mul_pd(om, c));
-  const __m128d vn = _mm_add_pd(_mm_mul_pd(vx, c), _mm_mul_pd(vz, sn));
-  __m128d w = one;
-  if (!leading) {
-    if (v_reg <= 0) {
-      w = _mm_and_pd(_mm_cmpgt_pd(vn, zero), one);
+void DrftForceModel::Kernel<T>::add_pairs_in_lanes(const State& s, double cm, double sm, double hw, const GaussRule& rule,
+                                                   bool leading, Load& r) const {
+#if defined(DRFT_NODE_LANES)
+  const int lanes = m.lanes_;
+  const NodeContext k{value(s.z), value(s.vx), value(s.vz), value(s.omega), m.opt_.v_reg, m.med_.alpha_scale, m.med_.pi_i,
+                      m.med_.alpha.poly_x().data(), m.med_.alpha.poly_z().data(), leading};
+  double c[4], sn[4], len[4], fx[4], fz[4], tq[4];
+  int live[4];
+  const std::size_t pairs = rule.x.size(), per_call = static_cast<std::size_t>(lanes / 2);
+  for (std::size_t i = 0; i < pairs; i += per_call) {
+    int used = 0;
+    for (std::size_t p = i; p < std::min(pairs, i + per_call); ++p) {
+      // psi = mid +- hw x_p by angle addition, as in integrate_arc.
+      double co, so;
+      sincos_of(hw * rule.x[p], so, co);
+      const double l = hw * rule.w[p];
+      c[used] = cm * co - sm * so;
+      sn[used] = sm * co + cm * so;
+      len[used++] = l;
+      c[used] = cm * co + sm * so;
+      sn[used] = sm * co - cm * so;
+      len[used++] = l;
+    }
+    for (int j = used; j < lanes; ++j) {  // spare lanes: computed, not added
+      c[j] = c[0];
+      sn[j] = sn[0];
+      len[j] = len[0];
+    }
+#if defined(DRFT_NODE_LANES_AVX)
+    if (lanes == 4) {
+      lanes4::loads(k, c, sn, len, fx, fz, tq, live);
     } else {
-      const __m128d u = _mm_div_pd(_mm_add_pd(vn, _mm_set1_pd(v_reg)), _mm_set1_pd(2.0 * v_reg));
-      const __m128d cubic = _mm_mul_pd(_mm_mul_pd(u, u), _mm_sub_pd(_mm_set1_pd(3.0), _mm_mul_pd(_mm_set1_pd(2.0), u)));
-      w = select(_mm_cmple_pd(u, zero), zero, select(_mm_cmpge_pd(u, one), one, cubic));
+      lanes2::loads(k, c, sn, len, fx, fz, tq, live);
+    }
+#else
+    lanes2::loads(k, c, sn, len, fx, fz, tq, live);
+#endif
+    for (int j = 0; j < used; ++j) {
+      if (!live[j]) continue;  // as add_node: nothing added above the surface or at weight 0
+      r.fx += fx[j];
+      r.fz += fz[j];
+      r.torque += tq[j];
     }
   }
-  // Lanes that add nothing: above the surface, or weight 0 (add_node returns or adds zeros).
-  const __m128d live = _mm_and_pd(_mm_cmpnle_pd(depth, zero), _mm_cmpneq_pd(w, zero));
-  if (_mm_movemask_pd(live) == 0) return;
-  const __m128d speed = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vz, vz)));
-  __m128d ramp = one;
-  if (v_reg > 0) {
-    const __m128d u = _mm_div_pd(speed, _mm_set1_pd(v_reg));
-    ramp = select(_mm_cmpge_pd(speed, _mm_set1_pd(v_reg)), one, _mm_mul_pd(u, _mm_sub_pd(_mm_set1_pd(2.0), u)));
-  }
-  // Li angles (li_angles_of): the mirror sign, the double angle of the normal, the velocity direction.
-  const __m128d minus_one = _mm_set1_pd(-1.0);
-  const __m128d sign = select(_mm_cmpgt_pd(vx, zero), one,
-                              select(_mm_cmplt_pd(vx, zero), minus_one, select(_mm_cmplt_pd(c, zero), minus_one, one)));
-  const __m128d c2b = _mm_sub_pd(_mm_mul_pd(sn, sn), _mm_mul_pd(c, c));
-  const __m128d s2b = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_set1_pd(2.0), sign), c), sn);
-  const __m128d moving = _mm_cmpgt_pd(speed, zero);
-  const __m128d inv = _mm_div_pd(one, select(moving, speed, one));
-  const __m128d abs_vx = select(_mm_cmplt_pd(vx, zero), neg(vx), vx);
-  const __m128d cg = select(moving, _mm_mul_pd(abs_vx, inv), one);
-  const __m128d sg = select(moving, _mm_mul_pd(vz, inv), zero);
-  auto fold = [&](const std::array<double, 9>& k) {
-    auto K = [&](int i) { return _mm_set1_pd(k[static_cast<std::size_t>(i)]); };
-    const __m128d t0 = _mm_add_pd(_mm_add_pd(K(0), _mm_mul_pd(K(1), c2b)), _mm_mul_pd(K(2), s2b));
-    const __m128d t1 = _mm_add_pd(_mm_add_pd(K(3), _mm_mul_pd(K(4), c2b)), _mm_mul_pd(K(5), s2b));
-    const __m128d t2 = _mm_add_pd(_mm_add_pd(K(6), _mm_mul_pd(K(7), c2b)), _mm_mul_pd(K(8), s2b));
-    return _mm_add_pd(_mm_add_pd(t0, _mm_mul_pd(cg, t1)), _mm_mul_pd(sg, t2));
-  };
-  const __m128d alx = fold(m.med_.alpha.poly_x()), alz = fold(m.med_.alpha.poly_z());
-  const __m128d lenv = _mm_set1_pd(len);
-  const __m128d k = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_mul_pd(w, ramp), _mm_set1_pd(m.med_.alpha_scale)), depth), lenv);
-  const __m128d rft = _mm_and_pd(_mm_cmpgt_pd(ramp, zero), _mm_cmpgt_pd(depth, zero));
-  __m128d fx = select(rft, _mm_mul_pd(_mm_mul_pd(neg(sign), alx), k), zero);
-  __m128d fz = select(rft, _mm_mul_pd(neg(alz), k), zero);
-  if (m.med_.pi_i > 0) {
-    const __m128d ki = _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(_mm_mul_pd(w, _mm_set1_pd(m.med_.pi_i)), vn), vn), lenv);
-    const __m128d pushing = _mm_cmpgt_pd(vn, zero);
-    fx = _mm_add_pd(fx, select(pushing, _mm_mul_pd(neg(ki), c), zero));
-    fz = _mm_add_pd(fz, select(pushing, _mm_mul_pd(neg(ki), sn), zero));
-  } else {
-    fx = _mm_add_pd(fx, zero);
-    fz = _mm_add_pd(fz, zero);
-  }
-  const __m128d tq = _mm_sub_pd(_mm_mul_pd(c, fz), _mm_mul_pd(sn, fx));
-  alignas(16) double fxa[2], fza[2], tqa[2];
-  _mm_store_pd(fxa, fx);
-  _mm_store_pd(fza, fz);
-  _mm_store_pd(tqa, tq);
-  const int lanes = _mm_movemask_pd(live);
-  for (int j = 0; j < 2; ++j) {
-    if (!(lanes & (1 << j))) continue;  // as add_node: nothing added for a node above the surface or of weight 0
-    r.fx += fxa[j];
-    r.fz += fza[j];
-    r.torque += tqa[j];
-  }
 #else
-  add_node(s, a - b, p + q, len, leading, r);
-  add_node(s, a + b, p - q, len, leading, r);
+  (void)s; (void)cm; (void)sm; (void)hw; (void)rule; (void)leading; (void)r;
 #endif
 }
 
@@ -471,7 +486,9 @@ GaussRule GaussRule::make(int order) {
 
 DrftForceModel::DrftForceModel(ScaledMedium medium, ForceModelOptions options)
     : med_(std::move(medium)), opt_(options) {
-  paired_ = opt_.paired_nodes && med_.alpha.kind() == AlphaKind::Fourier;
+  lanes_ = opt_.mode == IntegrationMode::Arc && med_.alpha.kind() == AlphaKind::Fourier
+               ? std::min(opt_.node_lanes >= 4 ? 4 : (opt_.node_lanes >= 2 ? 2 : 1), node_lanes_available())
+               : 1;
   const int n_max = std::max({1, opt_.order, opt_.transition_order});
   rules_.reserve(static_cast<std::size_t>(n_max) + 1);
   rules_.emplace_back();  // no 0-point rule

@@ -404,20 +404,22 @@ TEST(ForceModelGaussLegendre, AdaptiveOrderKeepsTheQuadratureError) {
   std::printf("[ adaptive order ] worst relative error %.2e, %d of 3000 states within 1e-10\n", worst, within);
 }
 
-// The paired node evaluation (two SIMD lanes) against one node at a time: the same operations in the
-// same order, so the same resultant bit for bit, on shallow, deep, fast, slow and spinning states, with and
-// without the inertial term, the regularisation and the adaptive orders.
-TEST(ForceModelGaussLegendre, PairedNodesEqualSingleNodesBitForBit) {
+// Nodes evaluated in SIMD lanes (2, and 4 where the processor has AVX) against one node at a time: the
+// same operations in the same order, so the same resultant bit for bit, on shallow, deep, fast, slow and
+// spinning states, with and without the inertial term, the regularisation and the adaptive orders.
+TEST(ForceModelGaussLegendre, NodesInLanesEqualSingleNodesBitForBit) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int compared = 0;
   for (double pi_i : {0.0, 0.3}) {
     for (double v_reg : {0.0, 5e-3}) {
-      for (bool adaptive : {true, false}) {
+      for (int lanes_adaptive = 0; lanes_adaptive < 4; ++lanes_adaptive) {
+        const bool adaptive = lanes_adaptive % 2 == 0;
         ForceModelOptions paired, single;
         paired.v_reg = single.v_reg = v_reg;
         paired.adaptive_order = single.adaptive_order = adaptive;
-        single.paired_nodes = false;
+        paired.node_lanes = lanes_adaptive < 2 ? 4 : 2;
+        single.node_lanes = 1;
         const DrftForceModel mp(unit_medium(pi_i), paired), ms(unit_medium(pi_i), single);
         for (int i = 0; i < 2000; ++i) {
           ScaledState s = i % 2 == 0 ? random_state(rng) : ScaledState{};
@@ -437,7 +439,7 @@ TEST(ForceModelGaussLegendre, PairedNodesEqualSingleNodesBitForBit) {
       }
     }
   }
-  EXPECT_EQ(compared, 16000);
+  EXPECT_EQ(compared, 32000);
 }
 
 TEST(ForceModelTrig, RoundToIntegerIsNearbyintBitForBit) {

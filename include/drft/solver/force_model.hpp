@@ -29,9 +29,10 @@ struct ForceModelOptions {
   bool adaptive_order = true;
   int segments = 20;     // polygon sides (polygon mode; 20 reproduces the seed paper)
   double v_reg = 5e-3;   // smoothing speed / sqrt(gR) for the leading switch and the ramp; 0 = sharp
-  // Arc mode, Fourier alpha: the two nodes of each symmetric Gauss-Legendre pair evaluated together
-  // (two SIMD lanes where the target has SSE2); the same result bit for bit as one node at a time (false).
-  bool paired_nodes = true;
+  // Arc mode, Fourier alpha: the nodes of the symmetric Gauss-Legendre pairs evaluated together in SIMD
+  // lanes, at most this many: 4 (where the processor has AVX, else 2), 2, or 1 (one node at a time).
+  // The same result bit for bit for every choice.
+  int node_lanes = 4;
 };
 
 // Force and torque on the disc, scaled: F / (m g), torque / (m g R).
@@ -81,7 +82,7 @@ class DrftForceModel {
   // [n] for n points: the widest smooth piece and the nearest branch point allowed (solver/arc_order.hpp).
   std::vector<double> entire_half_width_, pole_rho_;
   std::vector<double> split_half_width_;  // [n]: entire_half_width_[n - 1] (a split transition side)
-  bool paired_ = false;  // add_node_pair for the double kernel
+  int lanes_ = 1;  // nodes per SIMD evaluation in the double kernel (1: one node at a time)
   std::vector<double> polygon_c_, polygon_s_;  // cos, sin of j pi / segments, j = 0 .. 2 segments - 1
 };
 
