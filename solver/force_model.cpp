@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <gsl/gsl_integration.h>
+
 
 #include "drft/common/error.hpp"
 #include "drft/common/gsl_errors.hpp"
@@ -147,6 +149,62 @@ template <class T>
   return out;
 }
 
+#if defined(__GNUC__)
+#define DRFT_NODE_LANES 1
+struct NodeContext {
+  double z, vx, vz, omega;  // the state
+  double v_reg, alpha_scale, pi_i;
+  const double* kx;  // folded Fourier coefficients of alpha_x, alpha_z (9 each)
+  const double* kz;
+  bool leading;  // every node has weight 1
+};
+
+namespace lanes2 {
+typedef double V __attribute__((vector_size(16)));
+#if defined(__SSE2__)
+inline V lane_sqrt(V x) { return __builtin_ia32_sqrtpd(x); }
+#else
+inline V lane_sqrt(V x) {
+  for (int j = 0; j < 2; ++j) x[j] = std::sqrt(x[j]);
+  return x;
+}
+#endif
+#include "node_lanes.hpp"
+void loads(const NodeContext& k, const double* c, const double* sn, const double* len, double* fx, double* fz,
+           double* tq, int* live) {
+  node_loads<V, 2>(k, c, sn, len, fx, fz, tq, live);
+}
+}  // namespace lanes2
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(__clang__)
+#define DRFT_NODE_LANES_AVX 1
+#pragma GCC push_options
+#pragma GCC target("avx")
+namespace lanes4 {
+typedef double V __attribute__((vector_size(32)));
+inline V lane_sqrt(V x) { return __builtin_ia32_sqrtpd256(x); }
+#include "node_lanes.hpp"
+void loads(const NodeContext& k, const double* c, const double* sn, const double* len, double* fx, double* fz,
+           double* tq, int* live) {
+  node_loads<V, 4>(k, c, sn, len, fx, fz, tq, live);
+}
+}  // namespace lanes4
+#pragma GCC pop_options
+#endif
+#endif
+
+// Lanes for the double kernel: 4 where the processor has AVX, 2 (SSE2 or generic vectors), 1 = one
+// node at a time (add_node).
+int node_lanes_available() {
+#if defined(DRFT_NODE_LANES_AVX)
+  if (__builtin_cpu_supports("avx")) return 4;
+#endif
+#if defined(DRFT_NODE_LANES)
+  return 2;
+#else
+  return 1;
+#endif
+}
+
 }  // namespace
 
 // The force sums of arc and polygon mode for a scalar type T (double, or Dual5 for the Jacobian).
@@ -162,10 +220,16 @@ struct DrftForceModel::Kernel {
 
   Load arc(const State& s) const;
   // transition: a thin transition piece (its rule); leading: every point of the part leads.
-  void integrate_arc(const State& s, const Arc<T>& part, const detail::ArcFeatures& features, bool transition,
-                     bool leading, Load& r) const;
-  int order(const Arc<T>& part, const detail::ArcFeatures& features, bool transition) const;
+  // One submerged part of a piece, split at the kinks inside it where that needs fewer points.
+  void integrate_part(const State& s, const Arc<T>& part, const T& psi_v, const detail::ArcFeatures& features,
+                      bool transition, bool leading, Load& r) const;
+  void integrate_arc(const State& s, const Arc<T>& part, const GaussRule& rule, bool leading, Load& r) const;
   void add_node(const State& s, const T& c, const T& sn, const T& len, bool leading, Load& r) const;
+  // The symmetric pairs of a piece of centre (cm, sm) and half-width hw, m.lanes_ nodes at a time in
+  // SIMD lanes (node_lanes.hpp; doubles with the Fourier alpha): the same loads as add_node, added in
+  // the same order, so the same sums bit for bit.
+  void add_pairs_in_lanes(const State& s, double cm, double sm, double hw, const GaussRule& rule, bool leading,
+                          Load& r) const;
   Load polygon(const State& s) const;
   void add_segment(const State& s, T ax, T az, T bx, T bz, const T& nx, const T& nz, Load& r) const;
 };
@@ -206,32 +270,59 @@ typename DrftForceModel::Kernel<T>::Load DrftForceModel::Kernel<T>::arc(const St
     Arc<T> parts[3];
     const int n_parts = intersect(submerged, pieces[p], parts);
     for (int q = 0; q < n_parts; ++q) {
-      integrate_arc(s, parts[q], features, p > 0, p == 0 && first_leads, r);  // pieces 1, 2: transitions
+      integrate_part(s, parts[q], psi_v, features, p > 0, p == 0 && first_leads, r);  // pieces 1, 2: transitions
     }
   }
   return r;
 }
 
 template <class T>
-int DrftForceModel::Kernel<T>::order(const Arc<T>& part, const detail::ArcFeatures& features, bool transition) const {
+void DrftForceModel::Kernel<T>::integrate_part(const State& s, const Arc<T>& part, const T& psi_v,
+                                               const detail::ArcFeatures& features, bool transition, bool leading,
+                                               Load& r) const {
   const int full = std::max(1, transition ? m.opt_.transition_order : m.opt_.order);
-  if (!m.opt_.adaptive_order) return full;
+  const auto rule = [&](int n) -> const GaussRule& { return m.rules_[static_cast<std::size_t>(n)]; };
+  if (!m.opt_.adaptive_order) {
+    integrate_arc(s, part, rule(full), leading, r);
+    return;
+  }
+  const double* hw_max = m.entire_half_width_.data();
+  const double* rho_min = m.pole_rho_.data();
+  const double lo = value(part.lo), hi = value(part.hi);
+  int k = 0, n_lo = 0, n_hi = 0;
+  double turns = 0;
+  // A transition piece holds the kink of the inertial term at v_n = 0 in its middle: split there, each
+  // side is smooth. Its integrand is the cubic leading weight times v_n^2 (degree 5 across the side)
+  // or times the depth, so at least 3 points, and one point of each side's rule is kept for that
+  // polynomial: the bound of the smooth part is the one of n - 1 points (split_half_width_).
+  if (transition && detail::split_order(features, m.split_half_width_.data(), rho_min, lo, hi, 3, full, k, turns,
+                                        n_lo, n_hi) &&
+      n_lo + n_hi <= full) {
+    // The cut moves with psi_v (the same value as the kink's), so the Jacobian sees it move.
+    const T cut = (psi_v + (k == 0 ? kPi / 2 : -kPi / 2)) + kTwoPi * turns;
+    integrate_arc(s, {part.lo, cut}, rule(n_lo), leading, r);
+    integrate_arc(s, {cut, part.hi}, rule(n_hi), leading, r);
+    return;
+  }
   // At least degree 5 (main piece) or 7 (transitions: the cubic leading weight times the depth and
   // v_n^2 terms) integrated exactly.
-  return detail::piece_order(features, m.entire_half_width_.data(), m.pole_rho_.data(), value(part.lo),
-                             value(part.hi), transition ? 4 : 3, full);
+  integrate_arc(s, part, rule(detail::piece_order(features, hw_max, rho_min, lo, hi, transition ? 4 : 3, full)),
+                leading, r);
 }
 
 template <class T>
-void DrftForceModel::Kernel<T>::integrate_arc(const State& s, const Arc<T>& part, const detail::ArcFeatures& features,
-                                              bool transition, bool leading, Load& r) const {
-  using std::cos;
-  using std::sin;
+void DrftForceModel::Kernel<T>::integrate_arc(const State& s, const Arc<T>& part, const GaussRule& rule, bool leading,
+                                              Load& r) const {
   const T mid = 0.5 * (part.lo + part.hi), hw = 0.5 * (part.hi - part.lo);
-  const GaussRule& rule = m.rules_[static_cast<std::size_t>(order(part, features, transition))];
   T cm, sm;
   sincos_of(mid, sm, cm);  // |mid| < 3 pi
   if (rule.w_centre > 0) add_node(s, cm, sm, hw * rule.w_centre, leading, r);
+  if constexpr (std::is_same_v<T, double>) {
+    if (m.lanes_ > 1) {
+      add_pairs_in_lanes(s, cm, sm, hw, rule, leading, r);
+      return;
+    }
+  }
   for (std::size_t i = 0; i < rule.x.size(); ++i) {
     // psi = mid +- hw x_i by angle addition: one sincos per symmetric pair.
     T co, so;
@@ -253,6 +344,56 @@ void DrftForceModel::Kernel<T>::add_node(const State& s, const T& c, const T& sn
   r.fx += fx;
   r.fz += fz;
   r.torque += c * fz - sn * fx;
+}
+
+template <class T>
+void DrftForceModel::Kernel<T>::add_pairs_in_lanes(const State& s, double cm, double sm, double hw, const GaussRule& rule,
+                                                   bool leading, Load& r) const {
+#if defined(DRFT_NODE_LANES)
+  const int lanes = m.lanes_;
+  const NodeContext k{value(s.z), value(s.vx), value(s.vz), value(s.omega), m.opt_.v_reg, m.med_.alpha_scale, m.med_.pi_i,
+                      m.med_.alpha.poly_x().data(), m.med_.alpha.poly_z().data(), leading};
+  double c[4], sn[4], len[4], fx[4], fz[4], tq[4];
+  int live[4];
+  const std::size_t pairs = rule.x.size(), per_call = static_cast<std::size_t>(lanes / 2);
+  for (std::size_t i = 0; i < pairs; i += per_call) {
+    int used = 0;
+    for (std::size_t p = i; p < std::min(pairs, i + per_call); ++p) {
+      // psi = mid +- hw x_p by angle addition, as in integrate_arc.
+      double co, so;
+      sincos_of(hw * rule.x[p], so, co);
+      const double l = hw * rule.w[p];
+      c[used] = cm * co - sm * so;
+      sn[used] = sm * co + cm * so;
+      len[used++] = l;
+      c[used] = cm * co + sm * so;
+      sn[used] = sm * co - cm * so;
+      len[used++] = l;
+    }
+    for (int j = used; j < lanes; ++j) {  // spare lanes: computed, not added
+      c[j] = c[0];
+      sn[j] = sn[0];
+      len[j] = len[0];
+    }
+#if defined(DRFT_NODE_LANES_AVX)
+    if (lanes == 4) {
+      lanes4::loads(k, c, sn, len, fx, fz, tq, live);
+    } else {
+      lanes2::loads(k, c, sn, len, fx, fz, tq, live);
+    }
+#else
+    lanes2::loads(k, c, sn, len, fx, fz, tq, live);
+#endif
+    for (int j = 0; j < used; ++j) {
+      if (!live[j]) continue;  // as add_node: nothing added above the surface or at weight 0
+      r.fx += fx[j];
+      r.fz += fz[j];
+      r.torque += tq[j];
+    }
+  }
+#else
+  (void)s; (void)cm; (void)sm; (void)hw; (void)rule; (void)leading; (void)r;
+#endif
 }
 
 template <class T>
@@ -349,12 +490,17 @@ GaussRule GaussRule::make(int order) {
 
 DrftForceModel::DrftForceModel(ScaledMedium medium, ForceModelOptions options)
     : med_(std::move(medium)), opt_(options) {
+  lanes_ = opt_.mode == IntegrationMode::Arc && med_.alpha.kind() == AlphaKind::Fourier
+               ? std::min(opt_.node_lanes >= 4 ? 4 : (opt_.node_lanes >= 2 ? 2 : 1), node_lanes_available())
+               : 1;
   const int n_max = std::max({1, opt_.order, opt_.transition_order});
   rules_.reserve(static_cast<std::size_t>(n_max) + 1);
   rules_.emplace_back();  // no 0-point rule
   for (int n = 1; n <= n_max; ++n) rules_.push_back(GaussRule::make(n));
   entire_half_width_ = detail::entire_half_widths(n_max);
   pole_rho_ = detail::pole_rho_minima(n_max);
+  split_half_width_.assign(entire_half_width_.size(), 0.0);
+  for (std::size_t n = 1; n < split_half_width_.size(); ++n) split_half_width_[n] = entire_half_width_[n - 1];
   const int sides = std::max(3, opt_.segments);
   for (int j = 0; j < 2 * sides; ++j) {
     const double a = kPi * j / sides;  // vertices at even j, side normals at odd j
