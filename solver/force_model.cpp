@@ -490,7 +490,8 @@ GaussRule GaussRule::make(int order) {
 
 DrftForceModel::DrftForceModel(ScaledMedium medium, ForceModelOptions options)
     : med_(std::move(medium)), opt_(options) {
-  lanes_ = opt_.mode == IntegrationMode::Arc && med_.alpha.kind() == AlphaKind::Fourier
+  // The lanes evaluate the constant-lambda traction; a speed-dependent lambda takes the scalar nodes.
+  lanes_ = opt_.mode == IntegrationMode::Arc && med_.alpha.kind() == AlphaKind::Fourier && med_.lambda_exponent == 0.0
                ? std::min(opt_.node_lanes >= 4 ? 4 : (opt_.node_lanes >= 2 ? 2 : 1), node_lanes_available())
                : 1;
   const int n_max = std::max({1, opt_.order, opt_.transition_order});
