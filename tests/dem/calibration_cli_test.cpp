@@ -155,10 +155,11 @@ TEST_F(CalibrationCli, CalibratedMediumGetsTheSphereMassOrStops) {
 // The shipped medium must be the product of the shipped config (tools/check_calibration.sh re-makes it
 // in full; this cheap check catches a config edited without re-making the medium): every setting the
 // config gives is the one recorded in the medium's provenance, and the medium loads in the solver.
-TEST(ShippedCalibration, MediumRecordsTheShippedConfigAndLoads) {
+// A shipped medium records the settings of the config it is made from, and loads in `drft run`.
+void expect_shipped(const std::string& config_name, const std::string& medium_name) {
   const std::string src = DRFT_SOURCE_DIR;
-  const json config = read_json(src + "/data/configs/calibrate_sphere.json");
-  const json medium = read_json(src + "/data/media/dem2d_sphere.json");
+  const json config = read_json(src + "/data/configs/" + config_name);
+  const json medium = read_json(src + "/data/media/" + medium_name);
   const json& prov = medium.at("provenance");
   EXPECT_EQ(prov.at("calibration_name"), config.at("name"));
   for (const auto& [key, value] : config.at("plate").items()) {
@@ -183,9 +184,28 @@ TEST(ShippedCalibration, MediumRecordsTheShippedConfigAndLoads) {
 
   const fs::path out = fs::temp_directory_path() / ("drft_shipped_medium_" + std::to_string(::getpid()));
   const CliRun r = drft("run " + cfg("paper_example.json") + " -o " + out.string() +
-                        " --set medium=" + src + "/data/media/dem2d_sphere.json --set launch.froude=5 -q");
+                        " --set medium=" + src + "/data/media/" + medium_name + " --set launch.froude=5 -q");
   EXPECT_EQ(r.status, 0) << r.err;
   fs::remove_all(out);
+}
+
+TEST(ShippedCalibration, MediumRecordsTheShippedConfigAndLoads) {
+  expect_shipped("calibrate_sphere.json", "dem2d_sphere.json");
+}
+
+// The slab-convention medium of the DEM maps: three beds, as its config says; per-metre projectile.
+TEST(ShippedCalibration, SlabMediumRecordsItsConfigAndItsBeds) {
+  expect_shipped("calibrate_paper.json", "dem2d_paper.json");
+  const std::string src = DRFT_SOURCE_DIR;
+  const json config = read_json(src + "/data/configs/calibrate_paper.json");
+  const json medium = read_json(src + "/data/media/dem2d_paper.json");
+  EXPECT_EQ(medium.at("projectile_convention"), "per_metre");
+  const json& beds = medium.at("provenance").at("replicas").at("beds");
+  ASSERT_EQ(beds.size(), 1 + config.at("replicas").at("seeds").size());
+  for (std::size_t k = 1; k < beds.size(); ++k) EXPECT_EQ(beds[k].at("seed"), config.at("replicas").at("seeds")[k - 1]);
+  const json speed = read_json(src + "/data/media/dem2d_paper_lambda_speed.json");
+  EXPECT_EQ(speed.at("alpha"), medium.at("alpha"));  // the same runs; only lambda differs
+  EXPECT_GT(speed.at("lambda_speed").at("exponent").get<double>(), 0.0);
 }
 
 // Two independently settled beds (seeds 3 and 4): every grid point of the table is the mean of

@@ -118,3 +118,18 @@ def test_units_and_medium(src, tmp_path):
     again = drft.Medium.load(tmp_path / "m.json")
     assert again.to_dict() == m.to_dict()
     assert drft.Medium.from_dict(m.to_dict()).zeta0_kgpm3 == m.zeta0_kgpm3
+
+
+def test_speed_dependent_lambda_medium(src, tmp_path):
+    """The shipped lambda(u) medium: its exponent and reference survive a save/load round trip, and
+    drft.run with it equals the CLI bit for bit."""
+    m = drft.Medium.load(src / "data/media/dem2d_paper_lambda_speed.json")
+    assert 0 < m.lambda_exponent <= 1 and m.lambda_reference_froude > 0
+    m.save(tmp_path / "m.json")
+    again = drft.Medium.load(tmp_path / "m.json")
+    assert (again.lambda_exponent, again.lambda_reference_froude) == (m.lambda_exponent, m.lambda_reference_froude)
+    assert drft.Medium.load(src / "data/media/paper_fit.json").lambda_exponent == 0.0
+    medium = str(src / "data/media/dem2d_paper_lambda_speed.json")
+    r = drft.run(src / "data/configs/paper_example.json", medium=medium)
+    cli, _ = cli_run_summary(src / "data/configs/paper_example.json", tmp_path / "cli", sets=[f"medium={medium}"])
+    assert r.outcome == cli["outcome"] and r.max_depth_over_radius == cli["max_depth_over_radius"]

@@ -13,7 +13,7 @@ class Medium:
     Medium.from_dict(d)    a medium from a dict (a medium file's content)
     m.save(path)           write it as `drft calibrate` writes medium files
     m.to_dict()            the file's content as a dict
-    name, lambda_ [-], bulk_density_kgpm3 [kg/m^3], zeta0_kgpm3 [kg/m^3], source (file or '')
+    name, lambda_ [-], lambda_exponent and lambda_reference_froude [-] (speed-dependent lambda), bulk_density_kgpm3 [kg/m^3], zeta0_kgpm3 [kg/m^3], source (file or '')
     """
 
     def __init__(self, native):
@@ -35,6 +35,10 @@ class Medium:
 
     name = property(lambda self: self._m.name)
     lambda_ = property(lambda self: self._m.lambda_, doc="inertial coefficient lambda [-]")
+    lambda_exponent = property(lambda self: self._m.lambda_exponent,
+                               doc="speed-dependent lambda: lambda_ (u / lambda_reference_froude)^-exponent (0: constant)")
+    lambda_reference_froude = property(lambda self: self._m.lambda_reference_froude,
+                                       doc="u = v_n / sqrt(g R) at which the speed-dependent lambda equals lambda_")
     bulk_density_kgpm3 = property(lambda self: self._m.bulk_density_kgpm3, doc="bulk density [kg/m^3]")
     zeta0_kgpm3 = property(lambda self: self._m.zeta0_kgpm3, doc="alpha0_z(0, 90 deg) [kg/m^3]")
     source = property(lambda self: self._m.source, doc="the file it was loaded from ('' when inline)")

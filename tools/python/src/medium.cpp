@@ -25,6 +25,10 @@ void bind_medium(py::module_& m) {
       }, py::arg("path"), "Write the medium file atomically.")
       .def_readonly("name", &Medium::name)
       .def_readonly("lambda_", &Medium::lambda, "Inertial coefficient lambda [-].")
+      .def_readonly("lambda_exponent", &Medium::lambda_exponent,
+                    "Speed-dependent lambda: lambda (u / lambda_reference_froude)^-lambda_exponent (0: constant).")
+      .def_readonly("lambda_reference_froude", &Medium::lambda_reference_froude,
+                    "Normal speed / sqrt(g R) at which the speed-dependent lambda equals lambda_.")
       .def_readonly("bulk_density_kgpm3", &Medium::bulk_density_kgpm3, "Bulk density rho [kg/m^3].")
       .def_readonly("source", &Medium::source, "The file it was loaded from ('' when inline).")
       .def_property_readonly("zeta0_kgpm3", &Medium::zeta0, "alpha0_z(0, 90 deg) [kg/m^3].");
