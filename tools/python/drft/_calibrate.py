@@ -6,7 +6,7 @@ import os
 from . import _drft
 from ._config import as_doc, override_lists
 from ._medium import Medium
-from ._progress import progress_callback
+from ._progress import progress_reporting
 
 
 class CalibrationResult:
@@ -47,12 +47,8 @@ def calibrate(config, work=None, medium_out=None, threads=None, resume=False, pr
     stay in WORK/runs for resume=True). The same functions as `drft calibrate`, so the same files.
     """
     sets, unsets = override_lists(overrides, set, unset)
-    callback, line = progress_callback(progress, "calibrate")
-    try:
+    with progress_reporting(progress, "calibrate") as callback:
         medium_path, work_dir = _drft.calibrate(as_doc(config), sets, unsets, os.fspath(work) if work else "",
                                                 os.fspath(medium_out) if medium_out else "", int(threads or 0),
                                                 bool(resume), callback)
-    finally:
-        if line:
-            line.finish()
     return CalibrationResult(medium_path, work_dir)

@@ -8,7 +8,7 @@ import numpy as np
 
 from . import _drft
 from ._config import as_doc, override_lists
-from ._progress import progress_callback
+from ._progress import progress_reporting
 
 CODE_NAMES = ("ricochet", "roll_out", "full_stop", "unresolved", "failed", "mixed")
 # The colours of map.png (tools/map_render.cpp): ricochet white, roll-out orange, full-stop black,
@@ -129,11 +129,7 @@ def map(config, threads=None, progress=False, out=None, resume=False, force=Fals
     case and resume=True finishes the map. Raises ConfigError for a bad config.
     """
     sets, unsets = override_lists(overrides, set, unset)
-    callback, line = progress_callback(progress, "map")
-    try:
+    with progress_reporting(progress, "map") as callback:
         run = _drft.run_map(as_doc(config), sets, unsets, int(threads or 0), os.fspath(out) if out else "",
                             bool(resume), bool(force), callback)
-    finally:
-        if line:
-            line.finish()
     return MapResult(run)

@@ -17,7 +17,7 @@ import numpy as np
 from . import _drft
 from ._config import as_doc, override_lists
 from ._map import plot_codes
-from ._progress import progress_callback
+from ._progress import progress_reporting
 
 
 class DemResult:
@@ -56,12 +56,8 @@ def _out_dir(out, kind):
 def _job(native, kind, table, config, out, progress, set, unset, overrides):
     sets, unsets = override_lists(overrides, set, unset)
     out = _out_dir(out, kind)
-    callback, line = progress_callback(progress, f"dem {kind}")
-    try:
+    with progress_reporting(progress, f"dem {kind}") as callback:
         summary = json.loads(native(as_doc(config), sets, unsets, out, callback))
-    finally:
-        if line:
-            line.finish()
     return DemResult(summary, out, table)
 
 
@@ -184,11 +180,7 @@ def map(config, out=None, threads=None, progress=None, resume=False, force=False
     """
     sets, unsets = override_lists(overrides, set, unset)
     out = _out_dir(out, "map")
-    callback, line = progress_callback(progress, "dem map cases")
-    try:
+    with progress_reporting(progress, "dem map cases") as callback:
         run = _drft.dem_map(as_doc(config), sets, unsets, int(threads or 0), out, bool(resume), bool(force),
                             bool(pictures), callback)
-    finally:
-        if line:
-            line.finish()
     return DemMapResult(run, out)
