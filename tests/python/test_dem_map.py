@@ -93,7 +93,8 @@ def test_cell_codes_combine_the_positions(both):
         else:
             expected = 5
         assert r.codes[g, a, f] == expected
-    fractions = r.fractions["Earth   g = 9.81 m/s^2"]
+    assert r.gravity_labels == ["earth", "moon"]
+    fractions = r.fractions["earth"]
     assert sum(fractions.values()) == pytest.approx(1.0)
     assert fractions["mixed"] == pytest.approx(np.mean(r.codes[0] == 5))
     assert 0.0 <= r.agreement <= 1.0

@@ -99,7 +99,8 @@ class DemMapResult:
     max_depth_over_radius, end_time_scaled, exit_froude, exit_angle_deg
                            float64, shape (gravity, angle, Fr, position) (NaN where none; exit values for
                            ricochets only, exit angle above the horizontal in degrees)
-    gravities_mps2, gravity_labels   the panels (axis 0); speed_mps[g][k]: launch speed of Fr k at gravity g
+    gravities_mps2, gravity_labels   the panels (axis 0; labels "earth", "moon", ... as in drft.map);
+                           speed_mps[g][k]: launch speed of Fr k at gravity g
     angle_deg, froude      axes 1 and 2
     fractions              {label: {code name: area fraction of the cells}} per gravity (map.json)
     agreement              fraction of cells with the same outcome at every gravity (map.json)
@@ -118,11 +119,14 @@ class DemMapResult:
         self.exit_froude = run.exit_froude()
         self.exit_angle_deg = run.exit_angle_deg()
         self.gravities_mps2 = np.array(run.gravities_mps2)
-        self.gravity_labels = list(run.gravity_labels)
         self.angle_deg = np.array(run.angle_deg)
         self.froude = np.array(run.froude)
         self.speed_mps = np.array(run.speed_mps)
         self.summary = json.loads(run.summary_text)
+        # "earth", "moon", ... as in drft.map (the value in m/s^2 for a gravity given as a number)
+        names = self.summary["grid"].get("gravity_labels") or [""] * len(self.gravities_mps2)
+        self.gravity_labels = [n or f"{g:g}" for n, g in zip(names, self.gravities_mps2)]
+        self._panel_titles = list(run.gravity_labels)  # "Earth   g = 9.81 m/s^2", as map.png
         self.wall_seconds = run.wall_seconds
         self.from_checkpoint = run.from_checkpoint
         self.fractions = {label: g["area_fractions"] for label, g in zip(self.gravity_labels, self.summary["gravities"])}
@@ -131,7 +135,7 @@ class DemMapResult:
 
     def plot(self, ax=None, title=True):
         """Draw the cells in map.png's colours with matplotlib (mixed cells grey); returns the figure."""
-        return plot_codes(self.codes, self.froude, self.angle_deg, self.gravity_labels if title else None,
+        return plot_codes(self.codes, self.froude, self.angle_deg, self._panel_titles if title else None,
                           "Froude number Fr", "launch angle [deg]", ax)
 
     def __repr__(self):
