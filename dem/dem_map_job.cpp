@@ -53,7 +53,7 @@ std::string job_fingerprint(const DemMapSpec& spec, DemMapEngine engine) {
 DemMapJob::DemMapJob(DemMapSpec spec, DemMapJobOptions options)
     : spec_(std::move(spec)), options_(std::move(options)), cases_(dem_case_grid(spec_)),
       fingerprint_(job_fingerprint(spec_, options_.engine)) {
-  if (options_.out_dir.empty()) throw ConfigError("out", "a DEM map needs an output directory (beds/, cases/)");
+  if (options_.out_dir.empty()) throw Error("DemMapJob: a DEM map needs an output directory (beds/, cases/)");
   if (options_.writer) {
     ensure_directory(options_.out_dir);
     remove_map_files(options_.out_dir, &is_temporary);  // a killed run's; its checkpoints are read below

@@ -90,6 +90,100 @@ FourierCoefficients to_coefficients(const calib::FourierFit& f) {
   return c;
 }
 
+// A grid run's measured alpha0 [kg/m^3] at its (beta, gamma), with the fits' standard errors.
+struct MeasuredPoint {
+  calib::AlphaPoint p;
+  double se_x = 0.0, se_z = 0.0;
+};
+MeasuredPoint measured_point(const RunAnalysis& a) {
+  const double g = a.gravity_mps2;
+  return {{deg_to_rad(a.run->spec.beta_deg), deg_to_rad(a.run->spec.gamma_deg), a.alpha.alpha_x_npm3 / g,
+           a.alpha.alpha_z_npm3 / g},
+          a.alpha.se_x_npm3 / g,
+          a.alpha.se_z_npm3 / g};
+}
+
+// The lambda runs of bed `replica` (0: the main bed), each as its mean excess over that bed's
+// quasi-static line `qs` (slope alpha fixed, with its intercept) in the fit window.
+std::vector<calib::LambdaRun> bed_lambda_runs(const std::vector<RunAnalysis>& runs, const RunAnalysis& qs, int replica,
+                                              double L, double froude_speed_mps) {
+  std::vector<calib::LambdaRun> out;
+  for (const auto& a : runs) {
+    if (a.run->spec.group != "lambda" || a.run->spec.replica != replica) continue;
+    std::vector<double> excess;
+    const calib::PlateWindow& w = a.run->spec.window;
+    for (const auto& s : a.run->samples) {
+      if (w.speed_mps * s.t_s < w.skip_travel_m || s.depth_m < w.depth_lo_m || s.depth_m > w.depth_hi_m) continue;
+      const double f_up = -s.fz_npm / L;  // upward force per length
+      const double f_qs = -(qs.alpha.fz.intercept + qs.alpha.fz.slope * s.depth_m);
+      excess.push_back(f_up - f_qs);
+    }
+    const calib::MeanFit m = calib::fit_mean(excess);
+    if (!m.valid) continue;
+    calib::LambdaRun lr;
+    lr.speed_mps = a.run->spec.plate.speed_mps;
+    lr.froude = lr.speed_mps / froude_speed_mps;
+    lr.excess_npm2 = m.mean;
+    lr.excess_se_npm2 = m.se;
+    out.push_back(lr);
+  }
+  return out;
+}
+
+json replica_mean_json(const calib::ReplicaMean& m) {
+  return {{"mean", num(m.mean)}, {"sd", num(m.sd)}, {"se_fits", num(m.se_fits)}, {"se_spread", num(m.se_spread)},
+          {"beds", m.n}};
+}
+
+struct ReplicaSummary {
+  json j;                               // calibration.json's `replicas`
+  calib::ReplicaMean zeta0, lambda;     // over the beds
+};
+
+// Per bed (main, then the replicas): seed, packing, bulk density and zeta0 of its own generic fit;
+// the mean and spreads of zeta0 and of the per-bed lambdas.
+ReplicaSummary summarise_replicas(const CalibrationSpec& spec, const std::vector<RunAnalysis>& runs,
+                                  const BedStats& main, const std::vector<BedStats>& replicas,
+                                  const std::vector<double>& lambda_per_bed,
+                                  const std::vector<double>& lambda_se_per_bed, json points) {
+  std::vector<double> zeta0s, zeta0_ses;
+  json beds = json::array();
+  for (std::size_t k = 0; k <= replicas.size(); ++k) {
+    std::vector<calib::AlphaPoint> table;
+    for (const auto& a : runs) {
+      if (a.run->spec.group == "grid" && a.run->spec.replica == static_cast<int>(k) && a.alpha.valid) {
+        table.push_back(measured_point(a).p);
+      }
+    }
+    const BedStats& b = k == 0 ? main : replicas[k - 1];
+    json bed = {{"seed", k == 0 ? spec.bed.deposit.seed : spec.replica_seeds[k - 1]},
+                {"packing_fraction", b.packing_fraction}, {"bulk_density_kgpm3", b.bulk_density_kgpm3},
+                {"grid_points", table.size()}};
+    try {
+      const calib::FourierFit f = calib::fit_fourier(table, false);
+      zeta0s.push_back(f.zeta0_kgpm3);
+      zeta0_ses.push_back(f.zeta0_se_kgpm3);
+      bed["zeta0_kgpm3"] = num(f.zeta0_kgpm3);
+      bed["zeta0_se_kgpm3"] = num(f.zeta0_se_kgpm3);
+    } catch (const NumericsError&) {
+      bed["zeta0_kgpm3"] = nullptr;  // too few valid points on this bed
+    }
+    beds.push_back(bed);
+  }
+  ReplicaSummary out;
+  out.zeta0 = calib::combine_replicas(zeta0s, zeta0_ses);
+  out.lambda = calib::combine_replicas(lambda_per_bed, lambda_se_per_bed);
+  out.j = {{"beds", beds},
+           {"zeta0_kgpm3", replica_mean_json(out.zeta0)},
+           {"lambda", replica_mean_json(out.lambda)},
+           {"lambda_per_bed", lambda_per_bed},
+           {"points", std::move(points)},
+           {"method", "the grid and lambda runs repeated on independently settled beds (replicas.seeds); the table "
+                      "is the mean per grid point with the larger of the fits' and the spread's standard error; zeta0 "
+                      "and lambda per bed show the bed-to-bed spread (docs/calibration.md)"}};
+  return out;
+}
+
 }  // namespace
 
 BedStats bed_stats(const dem::Bed& bed) {
@@ -151,16 +245,15 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
     for (int k = 0; k < n_beds; ++k) {
       const RunAnalysis* r = find_run(c.runs, "grid", a.run->spec.beta_deg, a.run->spec.gamma_deg, k);
       if (r == nullptr || !r->alpha.valid) continue;
-      x.push_back(r->alpha.alpha_x_npm3 / r->gravity_mps2);
-      z.push_back(r->alpha.alpha_z_npm3 / r->gravity_mps2);
-      sx.push_back(r->alpha.se_x_npm3 / r->gravity_mps2);
-      sz.push_back(r->alpha.se_z_npm3 / r->gravity_mps2);
+      const MeasuredPoint m = measured_point(*r);
+      x.push_back(m.p.alpha0_x);
+      z.push_back(m.p.alpha0_z);
+      sx.push_back(m.se_x);
+      sz.push_back(m.se_z);
     }
     if (z.empty()) continue;
     const calib::ReplicaMean mx = calib::combine_replicas(x, sx), mz = calib::combine_replicas(z, sz);
-    calib::AlphaPoint p;
-    p.beta_rad = deg_to_rad(a.run->spec.beta_deg);
-    p.gamma_rad = deg_to_rad(a.run->spec.gamma_deg);
+    calib::AlphaPoint p = measured_point(a).p;
     p.alpha0_x = mx.mean;
     p.alpha0_z = mz.mean;
     c.table.push_back(p);
@@ -265,27 +358,8 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
     for (int k = 0; k < n_beds; ++k) {
       const RunAnalysis* bed_qs = find_run(c.runs, "grid", 0.0, 90.0, k);
       if (bed_qs == nullptr || !bed_qs->alpha.valid) continue;
-      std::vector<calib::LambdaRun> bed_runs;
-      for (const auto& a : c.runs) {
-        if (a.run->spec.group != "lambda" || a.run->spec.replica != k) continue;
-        std::vector<double> excess;
-        const calib::PlateWindow& w = a.run->spec.window;
-        for (const auto& s : a.run->samples) {
-          if (w.speed_mps * s.t_s < w.skip_travel_m || s.depth_m < w.depth_lo_m || s.depth_m > w.depth_hi_m) continue;
-          // Upward force per length minus the quasi-static line (slope alpha fixed, with its intercept).
-          const double f_up = -s.fz_npm / L;
-          const double f_qs = -(bed_qs->alpha.fz.intercept + bed_qs->alpha.fz.slope * s.depth_m);
-          excess.push_back(f_up - f_qs);
-        }
-        const calib::MeanFit m = calib::fit_mean(excess);
-        if (!m.valid) continue;
-        calib::LambdaRun lr;
-        lr.speed_mps = a.run->spec.plate.speed_mps;
-        lr.froude = lr.speed_mps / std::sqrt(main.gravity_mps2 * R);
-        lr.excess_npm2 = m.mean;
-        lr.excess_se_npm2 = m.se;
-        bed_runs.push_back(lr);
-      }
+      const std::vector<calib::LambdaRun> bed_runs =
+          bed_lambda_runs(c.runs, *bed_qs, k, L, std::sqrt(main.gravity_mps2 * R));
       const double bed_rho = k == 0 ? main.bulk_density_kgpm3 : replicas[k - 1].bulk_density_kgpm3;
       const calib::LambdaFit bed_fit = calib::fit_lambda(bed_runs, bed_rho);
       if (bed_fit.valid) {
@@ -318,48 +392,13 @@ Calibration analyse(const CalibrationSpec& spec, const std::vector<RunResult>& r
   // --- replicas: per-bed zeta0 and lambda, and the spreads ----------------------------
   json replica_json = nullptr;
   if (n_beds > 1) {
-    std::vector<double> zeta0s, zeta0_ses;
-    json beds = json::array();
-    for (int k = 0; k < n_beds; ++k) {
-      std::vector<calib::AlphaPoint> table;
-      for (const auto& a : c.runs) {
-        if (a.run->spec.group != "grid" || a.run->spec.replica != k || !a.alpha.valid) continue;
-        table.push_back({deg_to_rad(a.run->spec.beta_deg), deg_to_rad(a.run->spec.gamma_deg),
-                         a.alpha.alpha_x_npm3 / a.gravity_mps2, a.alpha.alpha_z_npm3 / a.gravity_mps2});
-      }
-      const BedStats& b = k == 0 ? main : replicas[k - 1];
-      json bed = {{"seed", k == 0 ? spec.bed.deposit.seed : spec.replica_seeds[k - 1]},
-                  {"packing_fraction", b.packing_fraction}, {"bulk_density_kgpm3", b.bulk_density_kgpm3},
-                  {"grid_points", table.size()}};
-      try {
-        const calib::FourierFit f = calib::fit_fourier(table, false);
-        zeta0s.push_back(f.zeta0_kgpm3);
-        zeta0_ses.push_back(f.zeta0_se_kgpm3);
-        bed["zeta0_kgpm3"] = num(f.zeta0_kgpm3);
-        bed["zeta0_se_kgpm3"] = num(f.zeta0_se_kgpm3);
-      } catch (const NumericsError&) {
-        bed["zeta0_kgpm3"] = nullptr;  // too few valid points on this bed
-      }
-      beds.push_back(bed);
-    }
-    const calib::ReplicaMean z = calib::combine_replicas(zeta0s, zeta0_ses);
-    const calib::ReplicaMean l = calib::combine_replicas(lambda_per_bed, lambda_se_per_bed);
-    auto mean_json = [](const calib::ReplicaMean& m) {
-      return json{{"mean", num(m.mean)}, {"sd", num(m.sd)}, {"se_fits", num(m.se_fits)},
-                  {"se_spread", num(m.se_spread)}, {"beds", m.n}};
-    };
-    replica_json = {{"beds", beds},
-                    {"zeta0_kgpm3", mean_json(z)},
-                    {"lambda", mean_json(l)},
-                    {"lambda_per_bed", lambda_per_bed},
-                    {"points", replica_points},
-                    {"method", "the grid and lambda runs repeated on independently settled beds (replicas.seeds); the "
-                               "table is the mean per grid point with the larger of the fits' and the spread's standard "
-                               "error; zeta0 and lambda per bed show the bed-to-bed spread (docs/calibration.md)"}};
+    const ReplicaSummary r = summarise_replicas(spec, c.runs, main, replicas, lambda_per_bed, lambda_se_per_bed,
+                                                std::move(replica_points));
+    replica_json = r.j;
     // The medium's uncertainty includes the spread between beds.
-    c.generic.zeta0_se_kgpm3 = std::max(c.generic.zeta0_se_kgpm3, z.se_spread);
+    c.generic.zeta0_se_kgpm3 = std::max(c.generic.zeta0_se_kgpm3, r.zeta0.se_spread);
     if (c.lambda.valid) {
-      c.lambda.lambda_se = std::max(c.lambda.lambda_se, l.se_spread);
+      c.lambda.lambda_se = std::max(c.lambda.lambda_se, r.lambda.se_spread);
       lam["lambda_se"] = num(c.lambda.lambda_se);
     }
   }

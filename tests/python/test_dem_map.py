@@ -63,6 +63,9 @@ def test_arrays_follow_map_csv(both):
     assert r.codes.shape == (2, 2, 2) and r.max_depth_over_radius.dtype == np.float64
     t = r.table
     assert len(t["outcome"]) == 16
+    assert t["exit_froude"].dtype == np.float64 and t["outcome"].dtype.kind == "U"
+    ricochets = t["outcome"] == "ricochet"
+    assert np.all(np.isnan(t["exit_froude"][~ricochets])) and np.all(t["exit_froude"][ricochets] > 0)
     k = 0
     for g in range(2):
         for a in range(2):

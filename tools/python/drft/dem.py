@@ -44,11 +44,6 @@ class DemResult:
         return f"DemResult({what}, {self.out})"
 
 
-def _read_csv(path):
-    data = np.genfromtxt(path, delimiter=",", names=True, dtype=float)
-    return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
-
-
 def _out_dir(out, kind):
     return os.fspath(out) if out else tempfile.mkdtemp(prefix=f"drft_dem_{kind}_")
 
@@ -131,7 +126,7 @@ class DemMapResult:
         self.from_checkpoint = run.from_checkpoint
         self.fractions = {label: g["area_fractions"] for label, g in zip(self.gravity_labels, self.summary["gravities"])}
         self.agreement = self.summary.get("cross_gravity_agreement", {}).get("all", 1.0)
-        self.table = _read_map_csv(os.path.join(out, "map.csv"))
+        self.table = _read_csv(os.path.join(out, "map.csv"))
 
     def plot(self, ax=None, title=True):
         """Draw the cells in map.png's colours with matplotlib (mixed cells grey); returns the figure."""
@@ -143,8 +138,9 @@ class DemMapResult:
         return f"DemMapResult({shape} (gravity, angle, Fr, position), {self.out})"
 
 
-def _read_map_csv(path):
-    """map.csv by column: floats where a column parses, else strings (outcome, status)."""
+def _read_csv(path):
+    """A CSV file by column, as numpy arrays: float where every value of a column parses (an empty field
+    is NaN: map.csv's exit columns of cases that did not ricochet), else str (outcome, status)."""
     import csv
 
     with open(path, newline="") as f:
@@ -154,7 +150,7 @@ def _read_map_csv(path):
     for k, name in enumerate(header):
         column = [r[k] for r in body]
         try:
-            table[name] = np.array([float(v) for v in column])
+            table[name] = np.array([float(v) if v else np.nan for v in column])
         except ValueError:
             table[name] = np.array(column)
     return table
