@@ -173,19 +173,14 @@ def test_progress_true_writes_a_python_line(monkeypatch):
     assert "dem map cases  2/4 (50.0%)  ETA" in text and "dem map cases  4/4 (100.0%)" in text
     assert text.count("\n") == 2 and text.endswith("\n")  # one line per phase
     assert progress_callback(None, "x") == (None, None)
-    # A finished job is drawn complete even when the watcher last saw it part-way; a failed one is not.
+    # The line is ended when the job returns and when it raises.
     from drft._progress import progress_reporting
-    done = io.StringIO()
-    monkeypatch.setattr("sys.stderr", done)
-    with progress_reporting(True, "map") as report:
-        report(10, 40)
-    assert done.getvalue().rstrip().endswith("map  40/40 (100.0%)")
     failed = io.StringIO()
     monkeypatch.setattr("sys.stderr", failed)
     with pytest.raises(KeyboardInterrupt):
         with progress_reporting(True, "map") as report:
             report(10, 40)
             raise KeyboardInterrupt
-    assert "40/40" not in failed.getvalue() and failed.getvalue().endswith("\n")
+    assert failed.getvalue().startswith("\rmap  10/40 (25.0%)") and failed.getvalue().endswith("\n")
     f = lambda *a: None  # noqa: E731
     assert progress_callback(f, "x") == (f, None)

@@ -27,11 +27,9 @@ class ProgressLine:
         self._last = -1.0
         self._phase = None
         self._text = ""
-        self._latest = None
 
     def __call__(self, *args):
         phase, done, total = (None, *args) if len(args) == 2 else args
-        self._latest = (phase, done, total)
         if phase != self._phase:
             self.finish()
             self._phase, self._start = phase, time.monotonic()
@@ -69,28 +67,16 @@ class ProgressLine:
             self._text = ""
 
 
-    def complete(self):
-        """The job finished: draw its last phase as done (the watcher may have seen it at 85 %), then end."""
-        if self._latest is not None:
-            phase, _, total = self._latest
-            if phase is None or phase == "cases":
-                self._draw(self._line(phase, total, total))
-        self.finish()
-
-
 @contextlib.contextmanager
 def progress_reporting(progress, label):
-    """Yields the callable for a job's `progress` argument; with progress=True a ProgressLine that is
-    completed when the job returns and just ended when it raises (Ctrl-C, an error)."""
+    """Yields the callable for a job's `progress` argument; with progress=True a ProgressLine, ended
+    when the job returns or raises (the job reports its final state before it returns)."""
     callback, line = progress_callback(progress, label)
     try:
         yield callback
-    except BaseException:
+    finally:
         if line:
             line.finish()
-        raise
-    if line:
-        line.complete()
 
 
 def progress_callback(progress, label):

@@ -42,6 +42,7 @@ void run_cancellable(const std::function<void(const CancelToken*)>& work, const 
   worker.join();
   if (python_error) throw *python_error;
   if (failure) std::rethrow_exception(failure);
+  if (poll) poll();  // the final state once more: the job may have finished between two polls
 }
 
 }  // namespace drft::python
