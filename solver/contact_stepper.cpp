@@ -146,6 +146,8 @@ class CvodeStepper : public ContactStepper {
     c.bdf = o.method != SolverMethod::Adams;
     c.rtol = o.rtol;
     c.atol = o.atol_scaled;
+    const double atol_v = o.atol_scaled * o.velocity_atol_factor;
+    c.atol_components = {o.atol_scaled, o.atol_scaled, o.atol_scaled, atol_v, atol_v, atol_v};  // x, z+1, phi | vx, vz, omega
     c.max_steps = o.max_steps;
     c.max_step = o.max_step_scaled;
     c.initial_step = o.initial_step_scaled;

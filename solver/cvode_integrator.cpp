@@ -58,6 +58,7 @@ void apply_bdf_tuning(void* mem, const CvodeTuning& t) {
 }  // namespace
 
 struct CvodeIntegrator::Impl {
+  static void set_tolerances(Impl& m);
   // Declaration order = construction order; destruction runs in reverse, so the
   // CVODE memory is freed first and the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
@@ -71,6 +72,7 @@ struct CvodeIntegrator::Impl {
   OdeSystem* system = nullptr;
   int n = 0, n_roots = 0;
   CvodeOptions opt;
+  std::vector<double> atol;  // per component (opt.atol_components, or opt.atol for all)
   bool initialised = false;
   CvodeStats totals;         // counters of finished segments (before the last reset)
   long jac_rhs_evals = 0;    // RHS evaluations made by jac_cb (all segments)
@@ -136,6 +138,20 @@ struct CvodeIntegrator::Impl {
       return -1;
     }
   }
+  // Error weights 1 / (rtol |y_i| + atol_i) in one loop: the same operations as CVODE's own
+  // (abs, scale, add, inverse), so the same weights bit for bit.
+  static int ewt_cb(N_Vector y, N_Vector w, void* data) {
+    const auto* self = static_cast<const Impl*>(data);
+    const double* yy = N_VGetArrayPointer(y);
+    double* ww = N_VGetArrayPointer(w);
+    const double* atol = self->atol.data();
+    for (int i = 0; i < self->n; ++i) {
+      const double d = self->opt.rtol * std::fabs(yy[i]) + atol[i];
+      if (!(d > 0.0)) return -1;
+      ww[i] = 1.0 / d;
+    }
+    return 0;
+  }
   static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
     auto* self = static_cast<Impl*>(data);
     try {
@@ -166,6 +182,28 @@ struct CvodeIntegrator::Impl {
   }
 };
 
+// The lean path computes the weights in ewt_cb; the library path gives CVODE the tolerances
+// (scalar, or a vector when per-component tolerances are set).
+void CvodeIntegrator::Impl::set_tolerances(Impl& m) {
+  const bool per_component = !m.opt.atol_components.empty();
+  if (per_component && static_cast<int>(m.opt.atol_components.size()) != m.n) {
+    throw SolverError("atol_components: " + std::to_string(m.opt.atol_components.size()) + " values for " +
+                      std::to_string(m.n) + " components");
+  }
+  m.atol = per_component ? m.opt.atol_components : std::vector<double>(static_cast<std::size_t>(m.n), m.opt.atol);
+  void* mem = m.mem.get();
+  if (m.opt.tuning.lean_vector_ops) {
+    check(CVodeWFtolerances(mem, &Impl::ewt_cb), "CVodeWFtolerances");
+  } else if (per_component) {
+    std::unique_ptr<_generic_N_Vector, VectorDeleter> v(check_ptr(N_VClone(m.y.get()), "N_VClone"));
+    double* vv = N_VGetArrayPointer(v.get());
+    for (int i = 0; i < m.n; ++i) vv[i] = m.atol[static_cast<std::size_t>(i)];
+    check(CVodeSVtolerances(mem, m.opt.rtol, v.get()), "CVodeSVtolerances");  // CVODE keeps a copy
+  } else {
+    check(CVodeSStolerances(mem, m.opt.rtol, m.opt.atol), "CVodeSStolerances");
+  }
+}
+
 CvodeIntegrator::CvodeIntegrator(OdeSystem& system, int n_state, int n_roots, const CvodeOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -195,8 +233,8 @@ void CvodeIntegrator::reset(double t0, const double* y0) {
   void* mem = m.mem.get();
   if (!m.initialised) {
     check(CVodeInit(mem, &Impl::rhs_cb, t0, m.y.get()), "CVodeInit");
-    check(CVodeSStolerances(mem, m.opt.rtol, m.opt.atol), "CVodeSStolerances");
     check(CVodeSetUserData(mem, &m), "CVodeSetUserData");
+    Impl::set_tolerances(m);
     if (m.n_roots > 0) check(CVodeRootInit(mem, m.n_roots, &Impl::root_cb), "CVodeRootInit");
     check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
     if (m.opt.max_step > 0) check(CVodeSetMaxStep(mem, m.opt.max_step), "CVodeSetMaxStep");

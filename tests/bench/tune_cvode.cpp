@@ -3,7 +3,7 @@
 //   build/bench/tune_cvode [coarse] SETTINGS...
 // "noref" skips the reference (for instruction profiles). Each SETTINGS is a comma-separated list of key=value (or "default"):
 //   max_order, lsetup, jac_freq, dgmax, newton_iters, conv_coef, stab (0/1), eta_fixed_max, eta_max,
-//   lean (0/1), small_ls (0/1), jacobian (analytic/dq), adaptive_order (0/1), order, transition_order, max_step, initial_step.
+//   lean (0/1), small_ls (0/1), vatol (velocity atol factor), jacobian (analytic/dq), adaptive_order (0/1), order, transition_order, max_step, initial_step.
 // Prints per setting: median and max steps, RHS, Newton iterations, setups and Jacobians per impact,
 // CPU time, the largest max-depth error against the reference and the outcome differences.
 #include <algorithm>
@@ -50,6 +50,7 @@ void apply(ImpactSpec& s, const std::string& key, const std::string& v) {
   else if (key == "initial_step") s.solver.initial_step_scaled = x;
   else if (key == "rtol") s.solver.rtol = x;
   else if (key == "atol") s.solver.atol_scaled = x;
+  else if (key == "vatol") s.solver.velocity_atol_factor = x;
   else std::fprintf(stderr, "unknown key %s\n", key.c_str());
 }
 
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
   ImpactSpec ref_spec = base_spec();
   ref_spec.solver.rtol *= 0.01;
   ref_spec.solver.atol_scaled *= 0.01;
+  ref_spec.solver.velocity_atol_factor = 1.0;  // every component at the tight atol (the reference of every round)
   ImpactSolver ref(ref_spec);
   std::vector<ImpactResult> truth;
   for (const Cell& c : cells) truth.push_back(reference ? ref.solve(launch(ref_spec, c)) : ImpactResult{});
@@ -114,6 +116,8 @@ int main(int argc, char** argv) {
     ImpactSolver solver(spec);
     std::vector<double> steps, rhs, iters, setups, jacs, cpu;
     double err = 0, travel_err = 0;
+    std::vector<double> errs;
+    std::size_t worst = 0;
     int diffs = 0;
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const double t0 = thread_cpu_seconds();
@@ -124,7 +128,10 @@ int main(int argc, char** argv) {
       iters.push_back(static_cast<double>(r.stats.nonlin_iters));
       setups.push_back(static_cast<double>(r.stats.lin_setups));
       jacs.push_back(static_cast<double>(r.stats.jac_evals));
-      err = std::max(err, std::fabs(r.max_depth_over_radius - truth[i].max_depth_over_radius));
+      const double e = std::fabs(r.max_depth_over_radius - truth[i].max_depth_over_radius);
+      errs.push_back(e);
+      if (e > err) worst = i;
+      err = std::max(err, e);
       diffs += r.outcome != truth[i].outcome;
       travel_err = std::max(travel_err, std::fabs((r.final_state.x - r.x_at_max_depth) -
                                                   (truth[i].final_state.x - truth[i].x_at_max_depth)));
@@ -135,6 +142,11 @@ int main(int argc, char** argv) {
                 "cpu median %.3f ms max %.3f ms total %.3f s | depth err %.2e R, travel err %.2e R, outcome diffs %d / %zu\n",
                 set.c_str(), median(steps), maximum(steps), median(rhs), maximum(rhs), median(iters), median(setups),
                 median(jacs), median(cpu) * 1e3, maximum(cpu) * 1e3, total, err, travel_err, diffs, cells.size());
+    if (reference) {
+      std::sort(errs.begin(), errs.end());
+      std::printf("  depth error: median %.2e, 99th percentile %.2e R; largest at Fr %.3f, %.2f deg\n", errs[errs.size() / 2],
+                  errs[errs.size() * 99 / 100], cells[worst].fr, cells[worst].angle);
+    }
   }
   return 0;
 }

@@ -42,6 +42,8 @@ struct CvodeOptions {
   bool bdf = true;          // BDF + dense Newton (default) or Adams + fixed point
   double rtol = 1e-6;
   double atol = 1e-8;
+  // Absolute tolerance per component (n values); empty: atol for every component.
+  std::vector<double> atol_components;
   long max_steps = 50000;   // total internal steps before failure
   double max_step = 0.0;    // 0 = unlimited
   double initial_step = 0.0;  // first step after each reset; 0 = CVODE's own estimate

@@ -21,6 +21,9 @@ struct SolverOptions {
   SolverMethod method = SolverMethod::Bdf;
   double rtol = 1e-6;           // relative tolerance (adaptive methods)
   double atol_scaled = 1e-8;    // absolute tolerance on the scaled state
+  // Absolute tolerance of the velocities (vx, vz, omega R, in sqrt(gR)) = this * atol_scaled; the
+  // positions keep atol_scaled (docs/benchmarks.md, "tolerance per component").
+  double velocity_atol_factor = 100.0;
   long max_steps = 50000;       // internal steps per impact before giving up (unresolved)
   double t_max_scaled = 100.0;  // T_max / sqrt(R/g) (D13)
   double dt_scaled = 3.49e-4;   // fixed_rk4 step / sqrt(R/g) (1e-5 s on Earth at R = 8.08 mm)
