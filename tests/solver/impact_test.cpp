@@ -345,5 +345,26 @@ TEST(ImpactSolverReuse, SmallDenseSolverEqualsTheLibraryBitForBit) {
   }
 }
 
+// The velocities' absolute tolerance (velocity_atol_factor) against an explicit equal one: a factor
+// of 1 takes the same steps bit for bit as every component at atol_scaled; the default factor gives
+// the same outcome and max depth within 1e-4 R of a run 100x tighter on every component.
+TEST(ImpactSolverReuse, VelocityToleranceFactor) {
+  ImpactSpec looser = base_spec(), equal = base_spec(), tight = base_spec();
+  looser.output.trajectory = equal.output.trajectory = tight.output.trajectory = false;
+  equal.solver.velocity_atol_factor = 1.0;
+  tight.solver.velocity_atol_factor = 1.0;
+  tight.solver.rtol *= 1e-2;
+  tight.solver.atol_scaled *= 1e-2;
+  ImpactSolver a(looser), b(equal), c(tight);
+  for (const auto& k : std::vector<std::pair<double, double>>{{3.553, 20}, {3.553, 70}, {24.87, 20}, {24.87, 70}, {10, 45}}) {
+    const ImpactResult ra = a.solve(launch(k.first, k.second)), rb = b.solve(launch(k.first, k.second)),
+                       rc = c.solve(launch(k.first, k.second));
+    EXPECT_EQ(ra.outcome, rc.outcome) << k.first << " " << k.second;
+    EXPECT_NEAR(ra.max_depth_over_radius, rc.max_depth_over_radius, 1e-4) << k.first << " " << k.second;
+    EXPECT_NEAR(rb.max_depth_over_radius, rc.max_depth_over_radius, 1e-4) << k.first << " " << k.second;
+    EXPECT_LT(ra.stats.steps, rb.stats.steps) << k.first << " " << k.second;
+  }
+}
+
 }  // namespace
 }  // namespace drft

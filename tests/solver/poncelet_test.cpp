@@ -12,6 +12,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_lambert.h>
 
+#include "drft/common/error.hpp"
 #include "drft/solver/cvode_integrator.hpp"
 
 namespace drft {
@@ -62,12 +63,15 @@ struct MaxDepth {
   bool found = false;
 };
 
-MaxDepth integrate_to_max_depth(const Plate& p, double v0, bool bdf) {
+MaxDepth integrate_to_max_depth(const Plate& p, double v0, bool bdf, const std::vector<double>& atol_components = {},
+                                bool lean = true) {
   PlateOde ode(p);
   CvodeOptions o;
   o.bdf = bdf;
   o.rtol = 1e-11;
   o.atol = 1e-14;
+  o.atol_components = atol_components;
+  o.tuning.lean_vector_ops = lean;
   o.max_steps = 200000;
   CvodeIntegrator cv(ode, 2, 1, o);
   const double y0[2] = {0.0, v0};
@@ -110,6 +114,47 @@ TEST(Poncelet, CvodeMaxDepthMatchesLambertW) {
       EXPECT_GT(m.t, 0.0);
     }
   }
+}
+
+// Absolute tolerance per component (the speed's looser than the depth's, as in the impact ODE): the
+// closed form still holds to the same bound.
+TEST(Poncelet, PerComponentToleranceMatchesLambertW) {
+  gsl_set_error_handler_off();
+  const Plate p;
+  for (double v0 : {0.5, 3.0, 7.0}) {
+    const MaxDepth m = integrate_to_max_depth(p, v0, true, {1e-14, 1e-12});
+    ASSERT_TRUE(m.found) << v0;
+    const double z = z_max_closed(p, v0);
+    EXPECT_NEAR(m.z, z, 1e-6 * z) << v0;
+    EXPECT_NEAR(m.v, 0.0, 1e-7);
+  }
+}
+
+// The error weights of the lean path (one callback) against CVODE's own (CVodeSStolerances,
+// CVodeSVtolerances with the library's vector operations): the same steps and answers bit for bit.
+TEST(Poncelet, ErrorWeightCallbackEqualsTheLibraryBitForBit) {
+  gsl_set_error_handler_off();
+  const Plate p;
+  for (const std::vector<double>& atol : {std::vector<double>{}, std::vector<double>{1e-14, 1e-12}}) {
+    for (double v0 : {0.5, 7.0}) {
+      const MaxDepth a = integrate_to_max_depth(p, v0, true, atol, true);
+      const MaxDepth b = integrate_to_max_depth(p, v0, true, atol, false);
+      ASSERT_TRUE(a.found && b.found);
+      EXPECT_EQ(a.t, b.t) << v0 << " " << atol.size();
+      EXPECT_EQ(a.z, b.z) << v0 << " " << atol.size();
+      EXPECT_EQ(a.v, b.v) << v0 << " " << atol.size();
+    }
+  }
+}
+
+TEST(Poncelet, PerComponentToleranceOfTheWrongLengthIsRefused) {
+  const Plate p;
+  PlateOde ode(p);
+  CvodeOptions o;
+  o.atol_components = {1e-8, 1e-8, 1e-8};
+  CvodeIntegrator cv(ode, 2, 1, o);
+  const double y0[2] = {0.0, 1.0};
+  EXPECT_THROW(cv.reset(0.0, y0), SolverError);
 }
 
 TEST(Poncelet, QuasiStaticLimit) {

@@ -22,7 +22,7 @@ struct SolverOptions {
   double rtol = 1e-6;           // relative tolerance (adaptive methods)
   double atol_scaled = 1e-8;    // absolute tolerance on the scaled state
   // Absolute tolerance of the velocities (vx, vz, omega R, in sqrt(gR)) = this * atol_scaled; the
-  // positions keep atol_scaled (docs/benchmarks.md, "tolerance per component").
+  // positions keep atol_scaled (docs/benchmarks.md, "tolerance per component"; not read from configs).
   double velocity_atol_factor = 100.0;
   long max_steps = 50000;       // internal steps per impact before giving up (unresolved)
   double t_max_scaled = 100.0;  // T_max / sqrt(R/g) (D13)
