@@ -79,11 +79,13 @@ struct CvodeIntegrator::Impl {
   long budget_base = 0;      // total steps when the step budget was restarted
   std::exception_ptr error;  // exception thrown inside a callback
 
+  // Every vector CVODE passes is a clone of y (serial), so the callbacks read the data pointer directly
+  // (NV_DATA_S) rather than through the dispatching N_VGetArrayPointer.
   static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
     auto* self = static_cast<Impl*>(data);
     try {
-      const double* yy = N_VGetArrayPointer(y);
-      double* dd = N_VGetArrayPointer(ydot);
+      const double* yy = NV_DATA_S(y);
+      double* dd = NV_DATA_S(ydot);
       const int rc = self->system->rhs(t, yy, dd);
       if (rc != 0) return rc;
       for (int i = 0; i < self->n; ++i) {
@@ -104,9 +106,9 @@ struct CvodeIntegrator::Impl {
     auto* self = static_cast<Impl*>(data);
     try {
       const int n = self->n;
-      double* yy = N_VGetArrayPointer(y);
-      const double* f0 = N_VGetArrayPointer(fy);
-      double* f1 = N_VGetArrayPointer(tmp1);
+      double* yy = NV_DATA_S(y);
+      const double* f0 = NV_DATA_S(fy);
+      double* f1 = NV_DATA_S(tmp1);
       const double srur = std::sqrt(2.220446049250313e-16);
       for (int j = 0; j < n; ++j) {
         const double saved = yy[j];
@@ -132,7 +134,7 @@ struct CvodeIntegrator::Impl {
     auto* self = static_cast<Impl*>(data);
     try {
       double* cols = SUNDenseMatrix_Data(J);  // column-major n x n
-      return self->system->jacobian(t, N_VGetArrayPointer(y), cols);
+      return self->system->jacobian(t, NV_DATA_S(y), cols);
     } catch (...) {
       self->error = std::current_exception();
       return -1;
@@ -142,8 +144,8 @@ struct CvodeIntegrator::Impl {
   // (abs, scale, add, inverse), so the same weights bit for bit.
   static int ewt_cb(N_Vector y, N_Vector w, void* data) {
     const auto* self = static_cast<const Impl*>(data);
-    const double* yy = N_VGetArrayPointer(y);
-    double* ww = N_VGetArrayPointer(w);
+    const double* yy = NV_DATA_S(y);
+    double* ww = NV_DATA_S(w);
     const double* atol = self->atol.data();
     for (int i = 0; i < self->n; ++i) {
       const double d = self->opt.rtol * std::fabs(yy[i]) + atol[i];
@@ -155,7 +157,7 @@ struct CvodeIntegrator::Impl {
   static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
     auto* self = static_cast<Impl*>(data);
     try {
-      self->system->roots(t, N_VGetArrayPointer(y), g);
+      self->system->roots(t, NV_DATA_S(y), g);
       return 0;
     } catch (...) {
       self->error = std::current_exception();
@@ -196,7 +198,7 @@ void CvodeIntegrator::Impl::set_tolerances(Impl& m) {
     check(CVodeWFtolerances(mem, &Impl::ewt_cb), "CVodeWFtolerances");
   } else if (per_component) {
     std::unique_ptr<_generic_N_Vector, VectorDeleter> v(check_ptr(N_VClone(m.y.get()), "N_VClone"));
-    double* vv = N_VGetArrayPointer(v.get());
+    double* vv = NV_DATA_S(v.get());
     for (int i = 0; i < m.n; ++i) vv[i] = m.atol[static_cast<std::size_t>(i)];
     check(CVodeSVtolerances(mem, m.opt.rtol, v.get()), "CVodeSVtolerances");  // CVODE keeps a copy
   } else {
@@ -228,7 +230,7 @@ CvodeIntegrator::~CvodeIntegrator() = default;
 
 void CvodeIntegrator::reset(double t0, const double* y0) {
   Impl& m = *impl_;
-  double* y = N_VGetArrayPointer(m.y.get());
+  double* y = NV_DATA_S(m.y.get());
   for (int i = 0; i < m.n; ++i) y[i] = y0[i];
   void* mem = m.mem.get();
   if (!m.initialised) {
@@ -297,7 +299,7 @@ AdvanceResult CvodeIntegrator::advance_task(double tout, double* y, int task) {
     m.error = nullptr;
     std::rethrow_exception(e);
   }
-  const double* yy = N_VGetArrayPointer(m.y.get());
+  const double* yy = NV_DATA_S(m.y.get());
   for (int i = 0; i < m.n; ++i) y[i] = yy[i];
   r.t = t;
   if (flag == CV_ROOT_RETURN) {
@@ -316,7 +318,7 @@ void CvodeIntegrator::interpolate(double t, double* y) const {
   if (!impl_->dense) impl_->dense.reset(check_ptr(N_VClone(impl_->y.get()), "N_VClone"));
   N_Vector v = impl_->dense.get();
   check(CVodeGetDky(impl_->mem.get(), t, 0, v), "CVodeGetDky");
-  const double* vv = N_VGetArrayPointer(v);
+  const double* vv = NV_DATA_S(v);
   for (int i = 0; i < impl_->n; ++i) y[i] = vv[i];
 }
 

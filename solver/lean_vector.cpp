@@ -113,6 +113,17 @@ int scale_add_multi(int nvec, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector*
   return 0;
 }
 
+// Z_j = c_j X_j (Z_j may be X_j).
+template <int N>
+int scale_vector_array(int nvec, sunrealtype* c, N_Vector* X, N_Vector* Z) {
+  for (int j = 0; j < nvec; ++j) {
+    const sunrealtype* xd = data(X[j]);
+    sunrealtype* zd = data(Z[j]);
+    for (sunindextype i = 0, n = length<N>(X[j]); i < n; ++i) zd[i] = c[j] * xd[i];
+  }
+  return 0;
+}
+
 template <int N>
 void install(N_Vector_Ops ops) {
   ops->nvlinearsum = linear_sum<N>;
@@ -127,6 +138,7 @@ void install(N_Vector_Ops ops) {
   ops->nvwsqrsumlocal = wsqrsum<N>;
   ops->nvlinearcombination = linear_combination<N>;
   ops->nvscaleaddmulti = scale_add_multi<N>;
+  ops->nvscalevectorarray = scale_vector_array<N>;
 }
 
 }  // namespace

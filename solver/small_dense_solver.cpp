@@ -46,23 +46,38 @@ int factor(int n_runtime, double* a, int* pivot) {
   return 0;
 }
 
-// Solve with the factors: b is overwritten by the solution.
+// Solve with the factors: b is overwritten by the solution. The right-hand side is worked on in a
+// local copy with b_k held apart (no store can alias the factors), the operations in the order
+// of the dense solver's (denseGETRS), so the same solution bit for bit.
 template <int N>
-void substitute(int n_runtime, const double* a, const int* pivot, double* b) {
-  const int n = N > 0 ? N : n_runtime;
+void substitute_in(int n, const double* a, const int* pivot, double* x) {
   for (int k = 0; k < n; ++k) {
-    if (pivot[k] != k) std::swap(b[k], b[pivot[k]]);
+    if (pivot[k] != k) std::swap(x[k], x[pivot[k]]);
   }
   for (int k = 0; k < n - 1; ++k) {
     const double* col_k = a + k * n;
-    for (int i = k + 1; i < n; ++i) b[i] -= col_k[i] * b[k];
+    const double bk = x[k];
+    for (int i = k + 1; i < n; ++i) x[i] -= col_k[i] * bk;
   }
   for (int k = n - 1; k > 0; --k) {
     const double* col_k = a + k * n;
-    b[k] /= col_k[k];
-    for (int i = 0; i < k; ++i) b[i] -= col_k[i] * b[k];
+    x[k] /= col_k[k];
+    const double bk = x[k];
+    for (int i = 0; i < k; ++i) x[i] -= col_k[i] * bk;
   }
-  b[0] /= a[0];
+  x[0] /= a[0];
+}
+
+template <int N>
+void substitute(int n_runtime, const double* a, const int* pivot, double* b) {
+  if constexpr (N > 0) {
+    double x[N];
+    for (int i = 0; i < N; ++i) x[i] = b[i];
+    substitute_in<N>(N, a, pivot, x);
+    for (int i = 0; i < N; ++i) b[i] = x[i];
+  } else {
+    substitute_in<0>(n_runtime, a, pivot, b);
+  }
 }
 
 SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
@@ -83,8 +98,8 @@ int setup(SUNLinearSolver s, SUNMatrix m) {
 
 int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
   Content& c = content(s);
-  double* xd = N_VGetArrayPointer(x);
-  const double* bd = N_VGetArrayPointer(b);
+  double* xd = NV_DATA_S(x);
+  const double* bd = NV_DATA_S(b);
   for (int i = 0; i < c.n; ++i) xd[i] = bd[i];
   if (c.n == 6) {
     substitute<6>(6, c.lu.data(), c.pivot.data(), xd);
