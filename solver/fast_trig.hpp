@@ -17,24 +17,26 @@ inline double round_to_integer(double x) {
   return std::copysign((x + kShift) - kShift, x);
 }
 
+// The constants of fast_sincos, shared with the SIMD lanes of the node offsets (node_lanes.hpp), which
+// repeat its operations in the same order.
+inline constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+inline constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
+inline constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi
+inline constexpr double kRoundShift = 6755399441055744.0;          // 1.5 * 2^52 (round_to_integer)
+inline constexpr double kSin[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                   -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                   -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+inline constexpr double kCos[6] = {4.16666666666666019037e-02, -1.38888888888741095749e-03,
+                                   2.48015872894767294178e-05, -2.75573143513906633035e-07,
+                                   2.08757232129817482790e-09, -1.13596475577881948265e-11};
+
 inline void fast_sincos(double x, double& s, double& c) {
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
-  constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi
   const double k = round_to_integer(x * kTwoOverPi);
   const double r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
   const double z = r * r;
-  const double sr = r + r * z * (-1.66666666666666324348e-01 +
-                                 z * (8.33333333332248946124e-03 +
-                                      z * (-1.98412698298579493134e-04 +
-                                           z * (2.75573137070700676789e-06 +
-                                                z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double cr = 1.0 - 0.5 * z +
-                    z * z * (4.16666666666666019037e-02 +
-                             z * (-1.38888888888741095749e-03 +
-                                  z * (2.48015872894767294178e-05 +
-                                       z * (-2.75573143513906633035e-07 +
-                                            z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  const double sr = r + r * z * (kSin[0] + z * (kSin[1] + z * (kSin[2] + z * (kSin[3] + z * (kSin[4] + z * kSin[5])))));
+  const double cr =
+      1.0 - 0.5 * z + z * z * (kCos[0] + z * (kCos[1] + z * (kCos[2] + z * (kCos[3] + z * (kCos[4] + z * kCos[5])))));
   switch (static_cast<int>(k) & 3) {
     case 0: s = sr; c = cr; break;
     case 1: s = cr; c = -sr; break;

@@ -170,9 +170,8 @@ inline V lane_sqrt(V x) {
 }
 #endif
 #include "node_lanes.hpp"
-void loads(const NodeContext& k, const double* c, const double* sn, const double* len, double* fx, double* fz,
-           double* tq, int* live) {
-  node_loads<V, 2>(k, c, sn, len, fx, fz, tq, live);
+void rule(const NodeContext& k, double cm, double sm, double hw, const GaussRule& g, double* sums) {
+  rule_loads<V, 2>(k, cm, sm, hw, g.lane_x.data(), g.lane_sign.data(), g.lane_w.data(), g.lane_nodes, sums);
 }
 }  // namespace lanes2
 #if (defined(__x86_64__) || defined(__i386__)) && !defined(__clang__)
@@ -183,9 +182,8 @@ namespace lanes4 {
 typedef double V __attribute__((vector_size(32)));
 inline V lane_sqrt(V x) { return __builtin_ia32_sqrtpd256(x); }
 #include "node_lanes.hpp"
-void loads(const NodeContext& k, const double* c, const double* sn, const double* len, double* fx, double* fz,
-           double* tq, int* live) {
-  node_loads<V, 4>(k, c, sn, len, fx, fz, tq, live);
+void rule(const NodeContext& k, double cm, double sm, double hw, const GaussRule& g, double* sums) {
+  rule_loads<V, 4>(k, cm, sm, hw, g.lane_x.data(), g.lane_sign.data(), g.lane_w.data(), g.lane_nodes, sums);
 }
 }  // namespace lanes4
 #pragma GCC pop_options
@@ -225,11 +223,11 @@ struct DrftForceModel::Kernel {
                       bool transition, bool leading, Load& r) const;
   void integrate_arc(const State& s, const Arc<T>& part, const GaussRule& rule, bool leading, Load& r) const;
   void add_node(const State& s, const T& c, const T& sn, const T& len, bool leading, Load& r) const;
-  // The symmetric pairs of a piece of centre (cm, sm) and half-width hw, m.lanes_ nodes at a time in
-  // SIMD lanes (node_lanes.hpp; doubles with the Fourier alpha): the same loads as add_node, added in
-  // the same order, so the same sums bit for bit.
-  void add_pairs_in_lanes(const State& s, double cm, double sm, double hw, const GaussRule& rule, bool leading,
-                          Load& r) const;
+  // Every node of a rule on a piece of centre (cm, sm) and half-width hw, m.lanes_ nodes at a time in
+  // SIMD lanes (node_lanes.hpp; doubles with the Fourier alpha), positions included: the same nodes and
+  // loads as integrate_arc and add_node, added in the same order, so the same sums bit for bit.
+  void add_rule_in_lanes(const State& s, double cm, double sm, double hw, const GaussRule& rule, bool leading,
+                         Load& r) const;
   Load polygon(const State& s) const;
   void add_segment(const State& s, T ax, T az, T bx, T bz, const T& nx, const T& nz, Load& r) const;
 };
@@ -316,13 +314,13 @@ void DrftForceModel::Kernel<T>::integrate_arc(const State& s, const Arc<T>& part
   const T mid = 0.5 * (part.lo + part.hi), hw = 0.5 * (part.hi - part.lo);
   T cm, sm;
   sincos_of(mid, sm, cm);  // |mid| < 3 pi
-  if (rule.w_centre > 0) add_node(s, cm, sm, hw * rule.w_centre, leading, r);
   if constexpr (std::is_same_v<T, double>) {
     if (m.lanes_ > 1) {
-      add_pairs_in_lanes(s, cm, sm, hw, rule, leading, r);
+      add_rule_in_lanes(s, cm, sm, hw, rule, leading, r);
       return;
     }
   }
+  if (rule.w_centre > 0) add_node(s, cm, sm, hw * rule.w_centre, leading, r);
   for (std::size_t i = 0; i < rule.x.size(); ++i) {
     // psi = mid +- hw x_i by angle addition: one sincos per symmetric pair.
     T co, so;
@@ -347,50 +345,24 @@ void DrftForceModel::Kernel<T>::add_node(const State& s, const T& c, const T& sn
 }
 
 template <class T>
-void DrftForceModel::Kernel<T>::add_pairs_in_lanes(const State& s, double cm, double sm, double hw, const GaussRule& rule,
-                                                   bool leading, Load& r) const {
+void DrftForceModel::Kernel<T>::add_rule_in_lanes(const State& s, double cm, double sm, double hw, const GaussRule& rule,
+                                                  bool leading, Load& r) const {
 #if defined(DRFT_NODE_LANES)
-  const int lanes = m.lanes_;
   const NodeContext k{value(s.z), value(s.vx), value(s.vz), value(s.omega), m.opt_.v_reg, m.med_.alpha_scale, m.med_.pi_i,
                       m.med_.alpha.poly_x().data(), m.med_.alpha.poly_z().data(), leading};
-  double c[4], sn[4], len[4], fx[4], fz[4], tq[4];
-  int live[4];
-  const std::size_t pairs = rule.x.size(), per_call = static_cast<std::size_t>(lanes / 2);
-  for (std::size_t i = 0; i < pairs; i += per_call) {
-    int used = 0;
-    for (std::size_t p = i; p < std::min(pairs, i + per_call); ++p) {
-      // psi = mid +- hw x_p by angle addition, as in integrate_arc.
-      double co, so;
-      sincos_of(hw * rule.x[p], so, co);
-      const double l = hw * rule.w[p];
-      c[used] = cm * co - sm * so;
-      sn[used] = sm * co + cm * so;
-      len[used++] = l;
-      c[used] = cm * co + sm * so;
-      sn[used] = sm * co - cm * so;
-      len[used++] = l;
-    }
-    for (int j = used; j < lanes; ++j) {  // spare lanes: computed, not added
-      c[j] = c[0];
-      sn[j] = sn[0];
-      len[j] = len[0];
-    }
+  double sums[3] = {value(r.fx), value(r.fz), value(r.torque)};
 #if defined(DRFT_NODE_LANES_AVX)
-    if (lanes == 4) {
-      lanes4::loads(k, c, sn, len, fx, fz, tq, live);
-    } else {
-      lanes2::loads(k, c, sn, len, fx, fz, tq, live);
-    }
-#else
-    lanes2::loads(k, c, sn, len, fx, fz, tq, live);
-#endif
-    for (int j = 0; j < used; ++j) {
-      if (!live[j]) continue;  // as add_node: nothing added above the surface or at weight 0
-      r.fx += fx[j];
-      r.fz += fz[j];
-      r.torque += tq[j];
-    }
+  if (m.lanes_ == 4) {
+    lanes4::rule(k, cm, sm, hw, rule, sums);
+  } else {
+    lanes2::rule(k, cm, sm, hw, rule, sums);
   }
+#else
+  lanes2::rule(k, cm, sm, hw, rule, sums);
+#endif
+  r.fx = T(sums[0]);
+  r.fz = T(sums[1]);
+  r.torque = T(sums[2]);
 #else
   (void)s; (void)cm; (void)sm; (void)hw; (void)rule; (void)leading; (void)r;
 #endif
@@ -485,6 +457,18 @@ GaussRule GaussRule::make(int order) {
       r.w.push_back(weights[i]);
     }
   }
+  auto lane_node = [&r](double x, double sign, double w) {
+    r.lane_x.push_back(x);
+    r.lane_sign.push_back(sign);
+    r.lane_w.push_back(w);
+  };
+  if (r.w_centre > 0) lane_node(0.0, 1.0, r.w_centre);
+  for (std::size_t i = 0; i < r.x.size(); ++i) {
+    lane_node(r.x[i], 1.0, r.w[i]);
+    lane_node(r.x[i], -1.0, r.w[i]);
+  }
+  r.lane_nodes = static_cast<int>(r.lane_x.size());
+  while (r.lane_x.size() % 4 != 0) lane_node(r.lane_x.back(), r.lane_sign.back(), r.lane_w.back());
   return r;
 }
 

@@ -3,25 +3,20 @@
 // includes it twice, in namespace lanes2 (2 lanes, the x86-64 baseline SSE2) and, compiled for AVX,
 // in namespace lanes4 (4 lanes; used where the processor has AVX). No include guard on purpose.
 //
-// Every lane does the operations of the scalar node (add_node, element_load, leading_weight,
+// The node positions too: the offsets' sin and cos are fast_sincos's lane by lane. Every lane does the
+// operations of the scalar node (add_node, element_load, leading_weight,
 // speed_ramp, li_angles_of, AlphaModel::eval_unit for the Fourier alpha) in the same order, so each
 // lane's load is the scalar load bit for bit (no FMA: neither target contracts). Comparisons follow
 // the scalar branches, NaN included.
 
 // NodeContext: the state and the medium of the nodes (force_model.cpp, defined once before both inclusions).
 
-// Loads of the W nodes (c[j], sn[j], len[j]); live[j] = 0 where the scalar node adds nothing (above
-// the surface, or weight 0).
-template <class V, int W>
-inline void node_loads(const NodeContext& k, const double* cp, const double* snp, const double* lenp, double* fx_out,
-                       double* fz_out, double* tq_out, int* live_out) {
+// Loads of the W nodes (c, sn, len) in fx, fz, tq; zero in the lanes where the scalar node adds
+// nothing (above the surface, or weight 0). Returns false when no lane adds anything (then fx, fz, tq
+// are not set).
+template <class V>
+inline bool node_loads(const NodeContext& k, const V c, const V sn, const V len, V& fx_out, V& fz_out, V& tq_out) {
   using M = decltype(V{} < V{});  // lane masks: all ones or zero
-  V c, sn, len;
-  for (int j = 0; j < W; ++j) {
-    c[j] = cp[j];
-    sn[j] = snp[j];
-    len[j] = lenp[j];
-  }
   const V zero = V{} * 0.0, one = zero + 1.0;
   const V depth = k.z + sn;
   const V vx = k.vx - k.omega * sn, vz = k.vz + k.omega * c;
@@ -38,11 +33,8 @@ inline void node_loads(const NodeContext& k, const double* cp, const double* snp
   }
   const M live = ~(depth <= zero) & (w != zero);
   bool any = false;
-  for (int j = 0; j < W; ++j) {
-    live_out[j] = live[j] != 0;
-    any = any || live[j] != 0;
-  }
-  if (!any) return;
+  for (int j = 0; j < static_cast<int>(sizeof(V) / sizeof(double)); ++j) any = any || live[j] != 0;
+  if (!any) return false;
   const V speed = lane_sqrt(vx * vx + vz * vz);
   V ramp = one;
   if (k.v_reg > 0) {
@@ -77,9 +69,59 @@ inline void node_loads(const NodeContext& k, const double* cp, const double* snp
     fz = fz + zero;
   }
   const V tq = c * fz - sn * fx;
-  for (int j = 0; j < W; ++j) {
-    fx_out[j] = fx[j];
-    fz_out[j] = fz[j];
-    tq_out[j] = tq[j];
+  fx_out = live ? fx : zero;
+  fz_out = live ? fz : zero;
+  tq_out = live ? tq : zero;
+  return true;
+}
+
+// sin and cos of offsets t, 0 <= t < pi, in lanes: fast_sincos (fast_trig.hpp) lane by lane, its
+// operations in the same order, so the same values bit for bit (round_to_integer's copysign is the
+// identity for t >= 0, and the quadrant k <= 2 is chosen by masks instead of the switch).
+template <class V>
+inline void offset_sincos(const V t, V& s, V& c) {
+  using namespace drft::detail;
+  const V k = (t * kTwoOverPi + kRoundShift) - kRoundShift;
+  const V r = (t - k * kPiOver2Hi) - k * kPiOver2Lo;
+  const V z = r * r;
+  const V sr = r + r * z * (kSin[0] + z * (kSin[1] + z * (kSin[2] + z * (kSin[3] + z * (kSin[4] + z * kSin[5])))));
+  const V cr =
+      1.0 - 0.5 * z + z * z * (kCos[0] + z * (kCos[1] + z * (kCos[2] + z * (kCos[3] + z * (kCos[4] + z * kCos[5])))));
+  const auto odd = (k == 1.0) | (k == 3.0);
+  const V s0 = odd ? cr : sr, c0 = odd ? sr : cr;
+  s = k >= 2.0 ? -s0 : s0;
+  c = (k == 1.0) | (k == 2.0) ? -c0 : c0;
+}
+
+// All nodes of a rule on the piece of centre (cm, sm) and half-width hw, W at a time: node j at
+// psi = mid + sign[j] hw x[j] (x[j] >= 0), by angle addition as in integrate_arc, of length hw w[j];
+// the arrays hold n nodes padded to a multiple of W. Their loads are added to sums (fx, fz, torque)
+// node after node in the order of the arrays, as add_node adds them.
+template <class V, int W>
+inline void rule_loads(const NodeContext& k, double cm, double sm, double hw, const double* x, const double* sign,
+                       const double* w, int n, double* sums) {
+  double sx = sums[0], sz = sums[1], st = sums[2];
+  for (int i = 0; i < n; i += W) {
+    V xv, sv, wv;
+    for (int j = 0; j < W; ++j) {
+      xv[j] = x[i + j];
+      sv[j] = sign[i + j];
+      wv[j] = w[i + j];
+    }
+    V so, co;
+    offset_sincos(hw * xv, so, co);
+    const V sos = so * sv;  // exact: sign is +-1
+    const V c = cm * co - sm * sos, sn = sm * co + cm * sos;
+    V fx, fz, tq;
+    if (!node_loads(k, c, sn, hw * wv, fx, fz, tq)) continue;
+    const int used = n - i < W ? n - i : W;
+    for (int j = 0; j < used; ++j) {  // a dead lane adds +0: the sums, never -0, stay as they are
+      sx += fx[j];
+      sz += fz[j];
+      st += tq[j];
+    }
   }
+  sums[0] = sx;
+  sums[1] = sz;
+  sums[2] = st;
 }

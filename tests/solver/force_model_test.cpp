@@ -447,9 +447,10 @@ TEST(ForceModelGaussLegendre, AdaptiveOrderKeepsTheQuadratureError) {
   std::printf("[ adaptive order ] worst relative error %.2e, %d of 3000 states within 1e-10\n", worst, within);
 }
 
-// Nodes evaluated in SIMD lanes (2, and 4 where the processor has AVX) against one node at a time: the
-// same operations in the same order, so the same resultant bit for bit, on shallow, deep, fast, slow and
-// spinning states, with and without the inertial term, the regularisation and the adaptive orders.
+// Nodes evaluated in SIMD lanes (2, and 4 where the processor has AVX; the node positions, from the
+// sine and cosine of the offsets, and the loads) against one node at a time: the same operations in the
+// same order, so the same resultant bit for bit, on shallow, deep, fast, slow and spinning states, with
+// and without the inertial term, the regularisation and the adaptive orders.
 TEST(ForceModelGaussLegendre, NodesInLanesEqualSingleNodesBitForBit) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);

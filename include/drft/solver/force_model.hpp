@@ -29,8 +29,8 @@ struct ForceModelOptions {
   bool adaptive_order = true;
   int segments = 20;     // polygon sides (polygon mode; 20 reproduces the seed paper)
   double v_reg = 5e-3;   // smoothing speed / sqrt(gR) for the leading switch and the ramp; 0 = sharp
-  // Arc mode, Fourier alpha: the nodes of the symmetric Gauss-Legendre pairs evaluated together in SIMD
-  // lanes, at most this many: 4 (where the processor has AVX, else 2), 2, or 1 (one node at a time).
+  // Arc mode, Fourier alpha: the nodes of a Gauss-Legendre rule (positions and loads) evaluated together
+  // in SIMD lanes, at most this many: 4 (where the processor has AVX, else 2), 2, or 1 (one node at a time).
   // The same result bit for bit for every choice.
   int node_lanes = 4;
 };
@@ -63,6 +63,11 @@ struct ResultantJacobian {
 struct GaussRule {
   std::vector<double> x, w;  // x_i > 0
   double w_centre = 0;       // weight of the node at 0 (odd orders)
+  // Every node in the order the sums take them (the centre, then +x_i and -x_i of each pair), for SIMD
+  // lanes: |offset| x, its sign (+-1) and the weight; lane_nodes of them, padded to a multiple of 4
+  // with copies of the last node.
+  std::vector<double> lane_x, lane_sign, lane_w;
+  int lane_nodes = 0;
   static GaussRule make(int order);
 };
 
