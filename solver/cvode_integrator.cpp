@@ -58,6 +58,7 @@ void apply_bdf_tuning(void* mem, const CvodeTuning& t) {
 }  // namespace
 
 struct CvodeIntegrator::Impl {
+  static void set_tolerances(Impl& m);
   // Declaration order = construction order; destruction runs in reverse, so the
   // CVODE memory is freed first and the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
@@ -71,17 +72,20 @@ struct CvodeIntegrator::Impl {
   OdeSystem* system = nullptr;
   int n = 0, n_roots = 0;
   CvodeOptions opt;
+  std::vector<double> atol;  // per component (opt.atol_components, or opt.atol for all)
   bool initialised = false;
   CvodeStats totals;         // counters of finished segments (before the last reset)
   long jac_rhs_evals = 0;    // RHS evaluations made by jac_cb (all segments)
   long budget_base = 0;      // total steps when the step budget was restarted
   std::exception_ptr error;  // exception thrown inside a callback
 
+  // Every vector CVODE passes is a clone of y (serial), so the callbacks read the data pointer directly
+  // (NV_DATA_S) rather than through the dispatching N_VGetArrayPointer.
   static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
     auto* self = static_cast<Impl*>(data);
     try {
-      const double* yy = N_VGetArrayPointer(y);
-      double* dd = N_VGetArrayPointer(ydot);
+      const double* yy = NV_DATA_S(y);
+      double* dd = NV_DATA_S(ydot);
       const int rc = self->system->rhs(t, yy, dd);
       if (rc != 0) return rc;
       for (int i = 0; i < self->n; ++i) {
@@ -102,9 +106,9 @@ struct CvodeIntegrator::Impl {
     auto* self = static_cast<Impl*>(data);
     try {
       const int n = self->n;
-      double* yy = N_VGetArrayPointer(y);
-      const double* f0 = N_VGetArrayPointer(fy);
-      double* f1 = N_VGetArrayPointer(tmp1);
+      double* yy = NV_DATA_S(y);
+      const double* f0 = NV_DATA_S(fy);
+      double* f1 = NV_DATA_S(tmp1);
       const double srur = std::sqrt(2.220446049250313e-16);
       for (int j = 0; j < n; ++j) {
         const double saved = yy[j];
@@ -130,16 +134,30 @@ struct CvodeIntegrator::Impl {
     auto* self = static_cast<Impl*>(data);
     try {
       double* cols = SUNDenseMatrix_Data(J);  // column-major n x n
-      return self->system->jacobian(t, N_VGetArrayPointer(y), cols);
+      return self->system->jacobian(t, NV_DATA_S(y), cols);
     } catch (...) {
       self->error = std::current_exception();
       return -1;
     }
   }
+  // Error weights 1 / (rtol |y_i| + atol_i) in one loop: the same operations as CVODE's own
+  // (abs, scale, add, inverse), so the same weights bit for bit.
+  static int ewt_cb(N_Vector y, N_Vector w, void* data) {
+    const auto* self = static_cast<const Impl*>(data);
+    const double* yy = NV_DATA_S(y);
+    double* ww = NV_DATA_S(w);
+    const double* atol = self->atol.data();
+    for (int i = 0; i < self->n; ++i) {
+      const double d = self->opt.rtol * std::fabs(yy[i]) + atol[i];
+      if (!(d > 0.0)) return -1;
+      ww[i] = 1.0 / d;
+    }
+    return 0;
+  }
   static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
     auto* self = static_cast<Impl*>(data);
     try {
-      self->system->roots(t, N_VGetArrayPointer(y), g);
+      self->system->roots(t, NV_DATA_S(y), g);
       return 0;
     } catch (...) {
       self->error = std::current_exception();
@@ -166,6 +184,28 @@ struct CvodeIntegrator::Impl {
   }
 };
 
+// The lean path computes the weights in ewt_cb; the library path gives CVODE the tolerances
+// (scalar, or a vector when per-component tolerances are set).
+void CvodeIntegrator::Impl::set_tolerances(Impl& m) {
+  const bool per_component = !m.opt.atol_components.empty();
+  if (per_component && static_cast<int>(m.opt.atol_components.size()) != m.n) {
+    throw SolverError("atol_components: " + std::to_string(m.opt.atol_components.size()) + " values for " +
+                      std::to_string(m.n) + " components");
+  }
+  m.atol = per_component ? m.opt.atol_components : std::vector<double>(static_cast<std::size_t>(m.n), m.opt.atol);
+  void* mem = m.mem.get();
+  if (m.opt.tuning.lean_vector_ops) {
+    check(CVodeWFtolerances(mem, &Impl::ewt_cb), "CVodeWFtolerances");
+  } else if (per_component) {
+    std::unique_ptr<_generic_N_Vector, VectorDeleter> v(check_ptr(N_VClone(m.y.get()), "N_VClone"));
+    double* vv = NV_DATA_S(v.get());
+    for (int i = 0; i < m.n; ++i) vv[i] = m.atol[static_cast<std::size_t>(i)];
+    check(CVodeSVtolerances(mem, m.opt.rtol, v.get()), "CVodeSVtolerances");  // CVODE keeps a copy
+  } else {
+    check(CVodeSStolerances(mem, m.opt.rtol, m.opt.atol), "CVodeSStolerances");
+  }
+}
+
 CvodeIntegrator::CvodeIntegrator(OdeSystem& system, int n_state, int n_roots, const CvodeOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -190,13 +230,13 @@ CvodeIntegrator::~CvodeIntegrator() = default;
 
 void CvodeIntegrator::reset(double t0, const double* y0) {
   Impl& m = *impl_;
-  double* y = N_VGetArrayPointer(m.y.get());
+  double* y = NV_DATA_S(m.y.get());
   for (int i = 0; i < m.n; ++i) y[i] = y0[i];
   void* mem = m.mem.get();
   if (!m.initialised) {
     check(CVodeInit(mem, &Impl::rhs_cb, t0, m.y.get()), "CVodeInit");
-    check(CVodeSStolerances(mem, m.opt.rtol, m.opt.atol), "CVodeSStolerances");
     check(CVodeSetUserData(mem, &m), "CVodeSetUserData");
+    Impl::set_tolerances(m);
     if (m.n_roots > 0) check(CVodeRootInit(mem, m.n_roots, &Impl::root_cb), "CVodeRootInit");
     check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
     if (m.opt.max_step > 0) check(CVodeSetMaxStep(mem, m.opt.max_step), "CVodeSetMaxStep");
@@ -259,7 +299,7 @@ AdvanceResult CvodeIntegrator::advance_task(double tout, double* y, int task) {
     m.error = nullptr;
     std::rethrow_exception(e);
   }
-  const double* yy = N_VGetArrayPointer(m.y.get());
+  const double* yy = NV_DATA_S(m.y.get());
   for (int i = 0; i < m.n; ++i) y[i] = yy[i];
   r.t = t;
   if (flag == CV_ROOT_RETURN) {
@@ -278,7 +318,7 @@ void CvodeIntegrator::interpolate(double t, double* y) const {
   if (!impl_->dense) impl_->dense.reset(check_ptr(N_VClone(impl_->y.get()), "N_VClone"));
   N_Vector v = impl_->dense.get();
   check(CVodeGetDky(impl_->mem.get(), t, 0, v), "CVodeGetDky");
-  const double* vv = N_VGetArrayPointer(v);
+  const double* vv = NV_DATA_S(v);
   for (int i = 0; i < impl_->n; ++i) y[i] = vv[i];
 }
 
