@@ -18,7 +18,10 @@ import datetime
 import json
 import math
 import os
+import random
+import sys
 import tempfile
+import time
 
 import medium_search
 
@@ -33,17 +36,26 @@ def medium_with(base, zeta0, lam):
     return medium_search.medium_with(base, zeta0, lam, "dem_map_fit")
 
 
-def evaluate(args, base, zeta0, lam, work, log):
+def score_medium(args, medium, work):
+    """drft map of `medium` on the DEM grid at args.gravity, compared with the DEM map: the overall summary."""
     out, cmp_dir = os.path.join(work, "map"), os.path.join(work, "cmp")
     run([args.drft, "map", os.path.join(ROOT, "data/configs/drft_on_dem_grid.json"), "-o", out, "-q",
          "--no-pictures", "--no-html", "--set", 'gravity=["%s"]' % args.gravity,
-         "--set", "medium=" + json.dumps(medium_with(base, zeta0, lam)), "--threads", str(args.threads)])
+         "--set", "medium=" + json.dumps(medium), "--threads", str(args.threads)])
     run([args.drft, "compare", args.dem, out, "-o", cmp_dir, "-q", "--no-pictures"])
-    s = json.load(open(os.path.join(cmp_dir, "compare.json")))["all"]
-    ratio = s["max_depth_ratio"]["median"]
-    row = {"zeta0_kgpm3": zeta0, "lambda": lam, "agreeing": s["agreeing"], "decided_in_both": s["decided_in_both"],
-           "agreement": s["agreement"], "max_depth_ratio_median": ratio,
-           "confusion": s["confusion"]["counts"]}
+    return json.load(open(os.path.join(cmp_dir, "compare.json")))["all"]
+
+
+def summary_row(s):
+    return {"agreeing": s["agreeing"], "decided_in_both": s["decided_in_both"], "agreement": s["agreement"],
+            "max_depth_ratio_median": s["max_depth_ratio"]["median"], "confusion": s["confusion"]["counts"]}
+
+
+def evaluate(args, base, zeta0, lam, work, log):
+    s = score_medium(args, medium_with(base, zeta0, lam), work)
+    row = {"zeta0_kgpm3": zeta0, "lambda": lam}
+    row.update(summary_row(s))
+    ratio = row["max_depth_ratio_median"]
     log.append(row)
     print("  zeta0 %9.4g  lambda %6.3g  agreement %5.1f %% (%d of %d)  depth ratio %s" %
           (zeta0, lam, 100 * s["agreement"], s["agreeing"], s["decided_in_both"],
@@ -56,16 +68,228 @@ def key(r):
     return (r["agreeing"], -abs(math.log(ratio)) if ratio else -1e9)
 
 
+# --coefficients: the nine Li 2013 coefficients, zeta0 and lambda. The z coefficients are kept
+# normalised, A00 + A10 + B11 + B01 + B-11 = 1, so that zeta0 = alpha0_z(0, 90 deg) as in Li, Zhang &
+# Goldman (2013) and docs/physics.md: alpha is zeta0 times the coefficients, so a common factor of the
+# nine is zeta0's and the normalisation removes that redundant direction.
+Z_KEYS = ["A00", "A10", "B11", "B01", "B-11"]
+X_KEYS = ["C11", "C01", "C-11", "D10"]
+COEF_KEYS = Z_KEYS + X_KEYS
+PARAMS = ["zeta0_kgpm3", "lambda"] + COEF_KEYS
+COEF_BOUND = 1.0  # |coefficient| after the normalisation (the generic set's largest is 0.358)
+GENERIC = {"A00": 0.206, "A10": 0.169, "B11": 0.212, "B01": 0.358, "B-11": 0.055,
+           "C11": -0.124, "C01": 0.253, "C-11": 0.007, "D10": 0.088}
+
+
+def canonical(zeta0, lam, coef):
+    """The state normalised (z coefficients summing to 1, zeta0 rescaled) and rounded to the precision the
+    medium file is written with, so that the medium evaluated is the medium written; None outside the bounds."""
+    s = sum(coef[k] for k in Z_KEYS)
+    if s < 0.1 or not (zeta0 > 0 and lam > 0):
+        return None
+    c = {k: round(coef[k] / s, 4) + 0.0 for k in COEF_KEYS}
+    c["A00"] = round(1.0 - sum(c[k] for k in Z_KEYS[1:]), 4) + 0.0
+    if any(abs(v) > COEF_BOUND for v in c.values()):
+        return None
+    return {"zeta0_kgpm3": float("%.5g" % (zeta0 * s)), "lambda": float("%.5g" % lam), "coefficients": c}
+
+
+def moved(state, name, sign, step_c, step_log):
+    z, lam, c = state["zeta0_kgpm3"], state["lambda"], dict(state["coefficients"])
+    if name == "zeta0_kgpm3":
+        z *= math.exp(sign * step_log)
+    elif name == "lambda":
+        lam *= math.exp(sign * step_log)
+    else:
+        c[name] += sign * step_c
+    return canonical(z, lam, c)
+
+
+def perturbed(state, rng, sigma_c, sigma_log):
+    c = {k: v + rng.gauss(0.0, sigma_c) for k, v in state["coefficients"].items()}
+    return canonical(state["zeta0_kgpm3"] * math.exp(rng.gauss(0.0, sigma_log)),
+                     state["lambda"] * math.exp(rng.gauss(0.0, sigma_log)), c)
+
+
+def ckey(r):
+    """Agreeing cells first, then the median max-depth ratio nearest 1 (to 0.1 %, so that the search does not
+    wander over a plateau of equal agreement chasing the fourth digit of a median)."""
+    ratio = r["max_depth_ratio_median"]
+    return (r["agreeing"], -round(abs(math.log(ratio)), 3) if ratio else -1e9)
+
+
+class Budget(Exception):
+    pass
+
+
+class CoefficientSearch:
+    """Derivative-free search of a discrete objective: coordinate pattern search (each of the 11 parameters
+    moved by +- a step, the first improvement taken and repeated along its direction while it improves, the
+    steps halved when no move improves), then random restarts around the best point, each a pattern search
+    of its own. Every evaluated state is cached."""
+
+    def __init__(self, args, start_medium, work):
+        self.args, self.start_medium, self.work = args, start_medium, work
+        self.cache, self.maps, self.path = {}, 0, []
+        self.best = None
+
+    def medium(self, state):
+        m = json.loads(json.dumps(self.start_medium))
+        m["name"] = "dem_map_fit_coefficients"
+        m["alpha"] = {"model": "fourier", "zeta0_kgpm3": state["zeta0_kgpm3"],
+                      "coefficients": dict(state["coefficients"])}
+        m["lambda"] = state["lambda"]
+        return m
+
+    def evaluate(self, state):
+        k = json.dumps(state, sort_keys=True)
+        if k in self.cache:
+            return self.cache[k]
+        if self.maps >= self.args.max_maps:
+            raise Budget()
+        self.maps += 1
+        row = {"state": state}
+        row.update(summary_row(score_medium(self.args, self.medium(state), self.work)))
+        self.cache[k] = row
+        if self.best is None or ckey(row) > ckey(self.best):
+            self.best = row
+            self.path.append([self.maps, row["agreeing"], row["decided_in_both"], row["max_depth_ratio_median"]])
+            ratio = row["max_depth_ratio_median"]
+            print("  map %5d: agreement %5.1f %% (%d of %d), depth ratio %s, zeta0 %.5g, lambda %.5g" %
+                  (self.maps, 100 * row["agreement"], row["agreeing"], row["decided_in_both"],
+                   "none" if ratio is None else "%.3f" % ratio, state["zeta0_kgpm3"], state["lambda"]), flush=True)
+        return row
+
+    def pattern(self, row, step_c, step_log, min_step_c, rng):
+        while step_c >= min_step_c * (1 - 1e-9):
+            dirs = [(n, s) for n in PARAMS for s in (1, -1)]
+            rng.shuffle(dirs)
+            improved = False
+            for name, sign in dirs:
+                cand = moved(row["state"], name, sign, step_c, step_log)
+                if cand is None:
+                    continue
+                r = self.evaluate(cand)
+                if ckey(r) > ckey(row):
+                    row, improved = r, True
+                    while True:  # keep going while it pays
+                        cand = moved(row["state"], name, sign, step_c, step_log)
+                        r = self.evaluate(cand) if cand else None
+                        if r is None or ckey(r) <= ckey(row):
+                            break
+                        row = r
+                    break
+            if not improved:
+                step_c, step_log = step_c / 2, step_log / 2
+        return row
+
+    def run(self, start_state, quick, restarts, seed):
+        rng = random.Random(seed)
+        start = self.evaluate(start_state)
+        try:
+            if quick:
+                self.pattern(start, 0.05, math.log(1.3), 0.0125, rng)
+            else:
+                print("pattern search from the start")
+                self.pattern(start, 0.04, math.log(1.3), 0.0025, rng)
+                for k in range(restarts):
+                    cand = None
+                    while cand is None:
+                        cand = perturbed(self.best["state"], rng, 0.04, 0.15)
+                    print("restart %d of %d from a perturbation of the best" % (k + 1, restarts))
+                    self.pattern(self.evaluate(cand), 0.02, math.log(1.15), 0.0025, rng)
+        except Budget:
+            print("map budget (%d) spent" % self.args.max_maps)
+        return start, self.best
+
+
+def start_state(medium):
+    a = medium["alpha"]
+    if a.get("model", "fourier") != "fourier":
+        sys.exit("fit_dem_map_medium: --start must be a Fourier medium")
+    raw = a.get("coefficients", "li2013_generic")
+    coef = dict(GENERIC) if raw == "li2013_generic" else {k: float(raw.get(k, 0.0)) for k in COEF_KEYS}
+    extra = set(raw) - set(COEF_KEYS) if isinstance(raw, dict) else set()
+    if any(raw[k] for k in extra):
+        sys.exit("fit_dem_map_medium: --start has coefficients beyond the nine fitted (%s)" % ", ".join(sorted(extra)))
+    state = canonical(float(a["zeta0_kgpm3"]), float(medium.get("lambda", 1.0)), coef)
+    if state is None:
+        sys.exit("fit_dem_map_medium: --start is outside the search bounds")
+    return state
+
+
+def fit_coefficients(args):
+    t0 = time.time()
+    start_medium = json.load(open(args.start))
+    state = start_state(start_medium)
+    with tempfile.TemporaryDirectory(prefix="drft-demfit-") as work:
+        search = CoefficientSearch(args, start_medium, work)
+        start, best = search.run(state, args.quick, 0 if args.quick else args.restarts, args.seed)
+    seconds = time.time() - t0
+    medium = search.medium(best["state"])
+    medium["description"] = (
+        "The nine Li (2013) coefficients, zeta0 and lambda fitted to the cells of the DEM map %s (%s), starting "
+        "from %s: %d of %d decided cells agree (%.1f %%). A ceiling for the DRFT form fitted to the map it is judged "
+        "on, not a calibration (tools/fit_dem_map_medium.py --coefficients)."
+        % (os.path.relpath(args.dem, ROOT), args.gravity, os.path.relpath(args.start, ROOT), best["agreeing"],
+           best["decided_in_both"], 100 * best["agreement"]))
+    strip = lambda r: {k: v for k, v in r.items() if k != "state"}
+    medium["provenance"] = {
+        "start": os.path.relpath(args.start, ROOT),
+        "start_score": strip(start),
+        "method": "coordinate pattern search over log(zeta0), log(lambda) and the nine coefficients (z coefficients "
+                  "normalised to A00 + A10 + B11 + B01 + B-11 = 1, every coefficient within +-%g), steps halved when "
+                  "no move improves, then %d random restarts around the best; score: cells decided in both maps "
+                  "that agree (drft compare), tie-break median max-depth ratio closest to 1"
+                  % (COEF_BOUND, 0 if args.quick else args.restarts),
+        "best": strip(best),
+        "maps_evaluated": search.maps,
+        "seconds": round(seconds, 1),
+        "improvements": search.path,
+        "improvements_columns": ["map", "agreeing", "decided_in_both", "max_depth_ratio_median"],
+        "seed": args.seed,
+        "generated_by": "tools/fit_dem_map_medium.py --coefficients" + (" --quick" if args.quick else ""),
+        "generated_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "drft_version": run([args.drft, "--version"]).strip(),
+    }
+    write_json(medium, args.out)
+    print("best: agreement %.1f %% (%d of %d decided cells), from %.1f %% at the start; %d maps in %.0f s; wrote %s" %
+          (100 * best["agreement"], best["agreeing"], best["decided_in_both"], 100 * start["agreement"], search.maps,
+           seconds, args.out))
+
+
+def write_json(obj, path):
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(obj, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--drft", default=os.path.join(ROOT, "build", "drft"))
     ap.add_argument("--dem", default=os.path.join(ROOT, "data", "dem_maps", "paper"), help="DEM map directory")
     ap.add_argument("--gravity", default="earth", help="the gravity of the DEM map to fit (a preset name)")
     ap.add_argument("--base", default=os.path.join(ROOT, "data", "media", "generic_li2013.json"))
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "dem_map_fit.json"))
+    ap.add_argument("--out", help="the fitted medium (default out/dem_map_fit.json, or "
+                                  "out/dem_map_fit_coefficients.json with --coefficients)")
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--quick", action="store_true", help="smaller search (for a smoke test)")
+    ap.add_argument("--coefficients", action="store_true",
+                    help="fit the nine coefficients with zeta0 and lambda, from --start")
+    ap.add_argument("--start", default=os.path.join(ROOT, "data", "media", "dem_map_fit_earth.json"),
+                    help="--coefficients: the starting medium (default: the zeta0 x lambda optimum)")
+    ap.add_argument("--max-maps", type=int, default=4000, help="--coefficients: most maps to evaluate")
+    ap.add_argument("--restarts", type=int, default=8, help="--coefficients: random restarts after the first search")
+    ap.add_argument("--seed", type=int, default=1, help="--coefficients: seed of the move order and the restarts")
     args = ap.parse_args()
+    if args.out is None:
+        args.out = os.path.join(ROOT, "out", "dem_map_fit_coefficients.json" if args.coefficients else "dem_map_fit.json")
+    if args.coefficients:
+        fit_coefficients(args)
+        return
 
     base = json.load(open(args.base))
     n1 = 4 if args.quick else 9
@@ -92,12 +316,7 @@ def main():
         "generated_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
         "drft_version": run([args.drft, "--version"]).strip(),
     }
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    tmp = args.out + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(medium, f, indent=2)
-        f.write("\n")
-    os.replace(tmp, args.out)
+    write_json(medium, args.out)
     print("best: zeta0 %.4g kg/m^3, lambda %.4g: agreement %.1f %% (%d of %d decided cells); wrote %s" %
           (best["zeta0_kgpm3"], best["lambda"], 100 * best["agreement"], best["agreeing"], best["decided_in_both"],
            args.out))
