@@ -10,8 +10,18 @@ search over zeta0 x lambda is followed by two local 5 x 5 refinements. This is a
 medium is fitted to the very map it is judged on, so it separates what calibration misses from what
 the DRFT form cannot represent (docs/validation.md section 5).
 
+With --coefficients the nine generic coefficients of Li, Zhang & Goldman (Science 339:1408, 2013:
+A00, A10, B11, B01, B-11 of alpha_z and C11, C01, C-11, D10 of alpha_x) are fitted as well, with zeta0
+and lambda, starting from --start (default: the zeta0 x lambda optimum, data/media/dem_map_fit_earth.json).
+The z coefficients stay normalised (A00 + A10 + B11 + B01 + B-11 = 1, so zeta0 = alpha0_z(0, 90 deg)).
+The score is discrete, so the search is derivative-free: coordinate pattern searches with halving steps
+from the start, from the best of a random sample of the whole box, and from perturbations of the best
+(CoefficientSearch). --quick is one coarse pattern search from the start (a test, under a minute).
+
 usage: tools/fit_dem_map_medium.py [--drft build/drft] [--dem data/dem_maps/paper] [--gravity earth]
                                    [--out out/dem_map_fit.json] [--quick]
+       tools/fit_dem_map_medium.py --coefficients [--start data/media/dem_map_fit_earth.json] [--quick]
+                                   [--out out/dem_map_fit_coefficients.json] [--max-maps 5000] [--seed 1]
 """
 import argparse
 import datetime
@@ -123,10 +133,10 @@ class Budget(Exception):
 
 
 class CoefficientSearch:
-    """Derivative-free search of a discrete objective: coordinate pattern search (each of the 11 parameters
-    moved by +- a step, the first improvement taken and repeated along its direction while it improves, the
-    steps halved when no move improves), then random restarts around the best point, each a pattern search
-    of its own. Every evaluated state is cached."""
+    """Derivative-free search of a discrete objective: coordinate pattern searches (each of the 11 parameters
+    moved by +- a step, the best improving move taken and repeated along its direction while it improves, the
+    steps halved when no move improves) from the start, from the best of a random sample of the whole box,
+    and from perturbations of the best. Every evaluated state is cached."""
 
     def __init__(self, args, start_medium, work):
         self.args, self.start_medium, self.work = args, start_medium, work
@@ -161,43 +171,60 @@ class CoefficientSearch:
         return row
 
     def pattern(self, row, step_c, step_log, min_step_c, rng):
+        """Poll all 22 moves (each parameter +- its step), take the best if it improves and repeat it while it
+        pays; halve the steps when none improves, down to min_step_c."""
         while step_c >= min_step_c * (1 - 1e-9):
             dirs = [(n, s) for n in PARAMS for s in (1, -1)]
-            rng.shuffle(dirs)
-            improved = False
+            rng.shuffle(dirs)  # order of equal keys
+            polled = []
             for name, sign in dirs:
                 cand = moved(row["state"], name, sign, step_c, step_log)
-                if cand is None:
-                    continue
-                r = self.evaluate(cand)
-                if ckey(r) > ckey(row):
-                    row, improved = r, True
-                    while True:  # keep going while it pays
-                        cand = moved(row["state"], name, sign, step_c, step_log)
-                        r = self.evaluate(cand) if cand else None
-                        if r is None or ckey(r) <= ckey(row):
-                            break
-                        row = r
-                    break
-            if not improved:
+                if cand is not None:
+                    polled.append((self.evaluate(cand), name, sign))
+            top = max(polled, key=lambda p: ckey(p[0]), default=None)
+            if top is None or ckey(top[0]) <= ckey(row):
                 step_c, step_log = step_c / 2, step_log / 2
+                continue
+            row, name, sign = top
+            while True:  # keep going along the winning move while it pays
+                cand = moved(row["state"], name, sign, step_c, step_log)
+                r = self.evaluate(cand) if cand else None
+                if r is None or ckey(r) <= ckey(row):
+                    break
+                row = r
         return row
 
-    def run(self, start_state, quick, restarts, seed):
+    def run(self, start_state, quick, samples, descents, restarts, seed):
+        """quick: one coarse pattern search from the start. Otherwise: (1) a pattern search from the start;
+        (2) `samples` random media over the whole box (log zeta0 in [1e3, 1e6] kg/m^3, log lambda in
+        [0.25, 16], coefficients the generic set +- 0.15 rms), a pattern search from each of the best
+        `descents` of them; (3) `restarts` pattern searches from perturbations of the best so far."""
         rng = random.Random(seed)
         start = self.evaluate(start_state)
         try:
             if quick:
-                self.pattern(start, 0.05, math.log(1.3), 0.0125, rng)
-            else:
-                print("pattern search from the start")
-                self.pattern(start, 0.04, math.log(1.3), 0.0025, rng)
-                for k in range(restarts):
-                    cand = None
-                    while cand is None:
-                        cand = perturbed(self.best["state"], rng, 0.04, 0.15)
-                    print("restart %d of %d from a perturbation of the best" % (k + 1, restarts))
-                    self.pattern(self.evaluate(cand), 0.02, math.log(1.15), 0.0025, rng)
+                self.pattern(start, 0.1, math.log(2.0), 0.025, rng)
+                return start, self.best
+            print("stage 1: pattern search from the start")
+            self.pattern(start, 0.16, math.log(2.0), 0.005, rng)
+            print("stage 2: %d random media, then pattern searches from the best %d" % (samples, descents))
+            drawn = []
+            while len(drawn) < samples:
+                c = {k: v + rng.gauss(0.0, 0.15) for k, v in GENERIC.items()}
+                st = canonical(math.exp(rng.uniform(math.log(1e3), math.log(1e6))),
+                               math.exp(rng.uniform(math.log(0.25), math.log(16.0))), c)
+                if st is not None:
+                    drawn.append(self.evaluate(st))
+            for k, r in enumerate(sorted(drawn, key=ckey, reverse=True)[:descents]):
+                print("  descent %d of %d from a sample at %d of %d cells" %
+                      (k + 1, descents, r["agreeing"], r["decided_in_both"]))
+                self.pattern(r, 0.16, math.log(2.0), 0.005, rng)
+            print("stage 3: %d restarts from perturbations of the best" % restarts)
+            for k in range(restarts):
+                cand = None
+                while cand is None:
+                    cand = perturbed(self.best["state"], rng, 0.1, 0.3)
+                self.pattern(self.evaluate(cand), 0.08, math.log(2.0) / 2, 0.005, rng)
         except Budget:
             print("map budget (%d) spent" % self.args.max_maps)
         return start, self.best
@@ -224,7 +251,7 @@ def fit_coefficients(args):
     state = start_state(start_medium)
     with tempfile.TemporaryDirectory(prefix="drft-demfit-") as work:
         search = CoefficientSearch(args, start_medium, work)
-        start, best = search.run(state, args.quick, 0 if args.quick else args.restarts, args.seed)
+        start, best = search.run(state, args.quick, args.samples, args.descents, args.restarts, args.seed)
     seconds = time.time() - t0
     medium = search.medium(best["state"])
     medium["description"] = (
@@ -238,10 +265,14 @@ def fit_coefficients(args):
         "start": os.path.relpath(args.start, ROOT),
         "start_score": strip(start),
         "method": "coordinate pattern search over log(zeta0), log(lambda) and the nine coefficients (z coefficients "
-                  "normalised to A00 + A10 + B11 + B01 + B-11 = 1, every coefficient within +-%g), steps halved when "
-                  "no move improves, then %d random restarts around the best; score: cells decided in both maps "
-                  "that agree (drft compare), tie-break median max-depth ratio closest to 1"
-                  % (COEF_BOUND, 0 if args.quick else args.restarts),
+                  "normalised to A00 + A10 + B11 + B01 + B-11 = 1, every coefficient within +-%g), the best of the 22 "
+                  "moves taken, steps halved when none improves: %s; score: cells decided in both maps that agree "
+                  "(drft compare), tie-break median max-depth ratio closest to 1 (to 0.1 %%)"
+                  % (COEF_BOUND, "one coarse search from the start (--quick)" if args.quick else
+                     "from the start, then from the best %d of %d random media (log zeta0 uniform in [1e3, 1e6] "
+                     "kg/m^3, log lambda in [0.25, 16], the generic coefficients + 0.15 rms), then %d restarts from "
+                     "perturbations of the best (coefficients + 0.1 rms, zeta0 and lambda x exp(0.3 rms))"
+                     % (args.descents, args.samples, args.restarts)),
         "best": strip(best),
         "maps_evaluated": search.maps,
         "seconds": round(seconds, 1),
@@ -281,8 +312,10 @@ def main():
                     help="fit the nine coefficients with zeta0 and lambda, from --start")
     ap.add_argument("--start", default=os.path.join(ROOT, "data", "media", "dem_map_fit_earth.json"),
                     help="--coefficients: the starting medium (default: the zeta0 x lambda optimum)")
-    ap.add_argument("--max-maps", type=int, default=4000, help="--coefficients: most maps to evaluate")
-    ap.add_argument("--restarts", type=int, default=8, help="--coefficients: random restarts after the first search")
+    ap.add_argument("--max-maps", type=int, default=5000, help="--coefficients: most maps to evaluate")
+    ap.add_argument("--samples", type=int, default=400, help="--coefficients: random media drawn over the whole box")
+    ap.add_argument("--descents", type=int, default=4, help="--coefficients: pattern searches from the best samples")
+    ap.add_argument("--restarts", type=int, default=6, help="--coefficients: pattern searches from perturbations of the best")
     ap.add_argument("--seed", type=int, default=1, help="--coefficients: seed of the move order and the restarts")
     args = ap.parse_args()
     if args.out is None:

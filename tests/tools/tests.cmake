@@ -17,4 +17,8 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/fit_dem_map_test.py $<TARGET_FILE:drft>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/fit_dem_map)
   set_tests_properties(fit_dem_map_recovers_a_planted_medium PROPERTIES LABELS tools TIMEOUT 300)
+  add_test(NAME fit_dem_map_coefficients_recovers_a_planted_shape
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/fit_dem_map_coefficients_test.py
+                   $<TARGET_FILE:drft> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/fit_dem_map_coefficients)
+  set_tests_properties(fit_dem_map_coefficients_recovers_a_planted_shape PROPERTIES LABELS tools TIMEOUT 300)
 endif()
