@@ -142,6 +142,7 @@ class CoefficientSearch:
         self.args, self.start_medium, self.work = args, start_medium, work
         self.cache, self.maps, self.path = {}, 0, []
         self.best = None
+        self.sample_histogram = None
 
     def medium(self, state):
         m = json.loads(json.dumps(self.start_medium))
@@ -194,6 +195,24 @@ class CoefficientSearch:
                 row = r
         return row
 
+    def plateau(self, row, steps=20):
+        """How far each parameter alone can move from `row` (the others fixed, the z coefficients renormalised)
+        with the agreeing cells unchanged: {parameter: [lowest, highest]} of its value in the normalised medium,
+        in steps of 0.05 (coefficients) or x 1.25 (zeta0, lambda), at most `steps` each way."""
+        out = {}
+        for name in PARAMS:
+            ends = []
+            for sign in (-1, 1):
+                st, last = row["state"], row["state"]
+                for _ in range(steps):
+                    st = moved(st, name, sign, 0.05, math.log(1.25))
+                    if st is None or self.evaluate(st)["agreeing"] < row["agreeing"]:
+                        break
+                    last = st
+                ends.append(last[name] if name in ("zeta0_kgpm3", "lambda") else last["coefficients"][name])
+            out[name] = ends
+        return out
+
     def run(self, start_state, quick, samples, descents, restarts, seed):
         """quick: one coarse pattern search from the start. Otherwise: (1) a pattern search from the start;
         (2) `samples` random media over the whole box (log zeta0 in [1e3, 1e6] kg/m^3, log lambda in
@@ -215,6 +234,9 @@ class CoefficientSearch:
                                math.exp(rng.uniform(math.log(0.25), math.log(16.0))), c)
                 if st is not None:
                     drawn.append(self.evaluate(st))
+            self.sample_histogram = {}
+            for r in drawn:
+                self.sample_histogram[r["agreeing"]] = self.sample_histogram.get(r["agreeing"], 0) + 1
             for k, r in enumerate(sorted(drawn, key=ckey, reverse=True)[:descents]):
                 print("  descent %d of %d from a sample at %d of %d cells" %
                       (k + 1, descents, r["agreeing"], r["decided_in_both"]))
@@ -252,6 +274,11 @@ def fit_coefficients(args):
     with tempfile.TemporaryDirectory(prefix="drft-demfit-") as work:
         search = CoefficientSearch(args, start_medium, work)
         start, best = search.run(state, args.quick, args.samples, args.descents, args.restarts, args.seed)
+        plateau = None
+        if not args.quick:
+            print("the plateau of the best: each parameter alone moved while the agreement holds")
+            search.args.max_maps = search.maps + 1000
+            plateau = search.plateau(best)
     seconds = time.time() - t0
     medium = search.medium(best["state"])
     medium["description"] = (
@@ -275,6 +302,12 @@ def fit_coefficients(args):
                      % (args.descents, args.samples, args.restarts)),
         "best": strip(best),
         "maps_evaluated": search.maps,
+        "random_sample_agreeing": None if search.sample_histogram is None else
+        {str(k): v for k, v in sorted(search.sample_histogram.items(), reverse=True)},
+        "plateau": plateau,
+        "plateau_note": "one parameter at a time moved from the best (the others fixed, the z coefficients "
+                        "renormalised) in steps of 0.05 or x 1.25 while the agreeing cells stay as many: the range "
+                        "of its value over which the map cannot tell the media apart",
         "seconds": round(seconds, 1),
         "improvements": search.path,
         "improvements_columns": ["map", "agreeing", "decided_in_both", "max_depth_ratio_median"],
