@@ -10,4 +10,4 @@ else()
 endif()
 # The contact kernels take sqrt of non-negative numbers only: no errno branch
 # after each sqrtsd (results are unchanged, only errno handling is dropped).
-set_source_files_properties(pair_forces.cpp wall_contacts.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+set_source_files_properties(pair_forces.cpp contact_lanes.cpp wall_contacts.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

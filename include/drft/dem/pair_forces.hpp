@@ -19,8 +19,11 @@ struct PairForceStats {
 };
 
 // Adds the contact forces and torques to p.fx_n, p.fz_n, p.torque_nm;
-// springs advance by v_t dt (dt = 0: evaluate without advancing them).
-PairForceStats add_pair_forces(const ContactLaw& law, NeighborList& list, double dt, Particles& p);
+// springs advance by v_t dt (dt = 0: evaluate without advancing them). lanes: 1 = one contact at a
+// time; 2 or 4 = the touching pairs of blocks of rows gathered and the law evaluated in SIMD lanes
+// (for the maps' law, hertz_material / tsuji / mindlin without rolling; other laws one at a time);
+// 0 = the most the processor has. Every choice gives the same results bit for bit.
+PairForceStats add_pair_forces(const ContactLaw& law, NeighborList& list, double dt, Particles& p, int lanes = 0);
 
 // Frozen grains (simulation.hpp, FreezeOptions): which are frozen, the reference force of every
 // listed pair (slots parallel to the list), whether this is a full step, the wake tolerance (a
@@ -39,6 +42,7 @@ struct FreezeView {
 // The same with frozen grains: pairs of two frozen grains are skipped except at full steps, which
 // record every pair's force as its reference; a frozen grain whose pair force moved from its
 // reference by more than the tolerance is listed in view.wake (possibly more than once).
-PairForceStats add_pair_forces(const ContactLaw& law, NeighborList& list, double dt, Particles& p, const FreezeView& view);
+PairForceStats add_pair_forces(const ContactLaw& law, NeighborList& list, double dt, Particles& p, const FreezeView& view,
+                               int lanes = 0);
 
 }  // namespace drft::dem
